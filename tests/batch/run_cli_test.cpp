@@ -205,35 +205,35 @@ TEST_F(RunCli, BadCostIsRefusedBeforeAnythingIsWritten) {
   EXPECT_EQ(entries(), 0u);
 }
 
-TEST_F(RunCli, InterruptExits130AndWritesNothing) {
-  // A motion long enough to be still running when interrupted (many seconds even in Release).
+// Starts `sinew run` on a motion long enough to be still running many seconds later (even in
+// Release) and returns its pid once it writes its temporary output (the motion has been read).
+pid_t start_long_run(const fs::path& dir, const std::string& motion_path, const std::string& out) {
   constexpr int kFrames = 200000;
   std::string text = "time,SC_z,SC_y,SC_x,GH_z,GH_y,GH_x,UH,UR\n";
   for (int f = 0; f < kFrames; ++f)
     text += std::to_string(0.001 * f) + ",6,-33,29," + std::to_string(10 + 60 * std::sin(1e-3 * f)) + ",0,0,10,0\n";
-  const std::string motion = file("long.csv", text);
-  const std::string out = file("out.sto", "previous results");
+  std::ofstream(motion_path, std::ios::binary) << text;
   const pid_t child = fork();
-  ASSERT_GE(child, 0);
   if (child == 0) {
     const int null = ::open("/dev/null", O_WRONLY);
     ::dup2(null, STDOUT_FILENO);
     ::dup2(null, STDERR_FILENO);
-    ::execl(SINEW_CLI, SINEW_CLI, "run", "--motion", motion.c_str(), "--out", out.c_str(), "--threads", "1",
+    ::execl(SINEW_CLI, SINEW_CLI, "run", "--motion", motion_path.c_str(), "--out", out.c_str(), "--threads", "1",
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Interrupt once the run writes its temporary output (the motion has been read by then).
-  auto partial = [&] {
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().filename().string().starts_with(".out.sto.partial")) return true;
-    return false;
-  };
   constexpr auto kPoll = std::chrono::milliseconds(10);
   constexpr int kPolls = 6000;  // 60 s: reading 200 000 rows under ASan
-  int polls = 0;
-  while (!partial() && polls++ < kPolls) std::this_thread::sleep_for(kPoll);
+  for (int polls = 0; child > 0 && !test::writes_temporary_in(child, dir) && polls < kPolls; ++polls)
+    std::this_thread::sleep_for(kPoll);
   std::this_thread::sleep_for(10 * kPoll);  // into the frames
+  return child;
+}
+
+TEST_F(RunCli, InterruptExits130AndWritesNothing) {
+  const std::string out = file("out.sto", "previous results");
+  const pid_t child = start_long_run(dir, (dir / "long.csv").string(), out);
+  ASSERT_GT(child, 0);
   ::kill(child, SIGINT);
   int raw = 0;
   ASSERT_EQ(::waitpid(child, &raw, 0), child);
@@ -241,6 +241,24 @@ TEST_F(RunCli, InterruptExits130AndWritesNothing) {
   EXPECT_EQ(WEXITSTATUS(raw), 130);
   EXPECT_EQ(read(out), "previous results");
   EXPECT_EQ(entries(), 2u);  // the motion and the untouched output: no temporary left
+}
+
+TEST_F(RunCli, KilledRunLeavesNothingAndTheNextRunSucceeds) {
+  // SIGKILL gives the program no chance to clean up: what it leaves is what the scheme leaves.
+  const std::string out = file("out.sto", "previous results");
+  const pid_t child = start_long_run(dir, (dir / "long.csv").string(), out);
+  ASSERT_GT(child, 0);
+  ASSERT_TRUE(test::writes_temporary_in(child, dir)) << "the run never started writing";
+  ::kill(child, SIGKILL);
+  int raw = 0;
+  ASSERT_EQ(::waitpid(child, &raw, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(raw));
+  EXPECT_EQ(read(out), "previous results");
+  EXPECT_EQ(entries(), 2u) << "a killed run left a file beside its output";
+  const CliRun again = cli("run --motion " + kExamples + "arm_raise.mot --out " + out);
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(entries(), 2u);
+  EXPECT_NE(read(out).find("endheader"), std::string::npos);
 }
 
 TEST_F(RunCli, OutputExtensionAndHelp) {

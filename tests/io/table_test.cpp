@@ -8,7 +8,6 @@
 #include <random>
 
 #include "sinew/error.hpp"
-#include "sinew/io/atomic_file.hpp"
 #include "sinew/io/read_table.hpp"
 #include "sinew/io/write_table.hpp"
 
@@ -173,34 +172,6 @@ TEST(ReadTable, FormatByExtensionAndMissingFile) {
     EXPECT_NE(std::string(e.what()).find(".sto"), std::string::npos);
   }
   EXPECT_THROW(read_table(temp_dir() + "/absent.sto"), InputError);
-}
-
-TEST(AtomicFile, AppearsOnlyWhenCommitted) {
-  namespace fs = std::filesystem;
-  const std::string dir = temp_dir() + "/atomic";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string path = dir + "/out.sto";
-  write_text(path, "old");
-  {
-    AtomicFile f(path);
-    f.write("new, but never finished");
-    EXPECT_TRUE(fs::exists(f.temporary_path()));
-    EXPECT_EQ(fs::path(f.temporary_path()).parent_path(), fs::path(dir));
-  }  // destroyed uncommitted, as when an error unwinds a run
-  std::ifstream in(path);
-  std::string kept((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_EQ(kept, "old");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1) << "temporary file left behind";
-  {
-    AtomicFile f(path);
-    f.write("new");
-    f.commit();
-  }
-  std::ifstream in2(path);
-  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in2)), {}), "new");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
-  EXPECT_THROW(AtomicFile(dir + "/no/such/folder/out.sto"), InputError);
 }
 
 }  // namespace

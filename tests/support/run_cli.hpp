@@ -1,9 +1,11 @@
 #pragma once
 // Runs the built `sinew` program (SINEW_CLI) as a user would and captures what it prints.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 namespace sinew::test {
@@ -22,6 +24,21 @@ inline CliRun run_cli(const std::string& args) {
   const int raw = pclose(pipe);
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   return r;
+}
+
+// True when process `pid` has a file open for writing in `folder` that is not yet in place:
+// an unnamed O_TMPFILE ("<folder>/#<inode> (deleted)" in /proc) or a hidden ".*.partial-*".
+inline bool writes_temporary_in(pid_t pid, const std::filesystem::path& folder) {
+  namespace fs = std::filesystem;
+  std::error_code e;
+  const std::string prefix = fs::canonical(folder, e).string() + "/";
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", e)) {
+    const std::string target = fs::read_symlink(fd.path(), e).string();
+    if (target.rfind(prefix, 0) != 0) continue;
+    const std::string name = target.substr(prefix.size());
+    if (name.find(" (deleted)") != std::string::npos || name.find(".partial-") != std::string::npos) return true;
+  }
+  return false;
 }
 
 }  // namespace sinew::test
