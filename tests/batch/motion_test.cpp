@@ -6,6 +6,9 @@
 #include "sinew/error.hpp"
 #include "sinew/io/read_table.hpp"
 #include "sinew/model/load_model.hpp"
+#include "sinew/optimisation/model_problem.hpp"
+
+#include <random>
 
 namespace sinew {
 namespace {
@@ -139,6 +142,49 @@ TEST_F(Torques, TimesMustMatchTheMotion) {
   EXPECT_NE(std::string(e.what()).find("differs from the motion's 0.01"), std::string::npos) << e.what();
   const auto rows = refusal([&] { torques_from_table(model(), storage("id\nendheader\ntime\tGH.z\tUH\n0\t1\t1\n"), axes(), motion); });
   EXPECT_NE(std::string(rows.what()).find("has 1 rows but the motion m.mot has 2"), std::string::npos) << rows.what();
+}
+
+}  // namespace
+}  // namespace sinew
+
+namespace sinew {
+namespace {
+
+// Loads beyond their bounds (input_limits.hpp) are refused where they stand, whatever the
+// row and column: a torque of 1e300 N·m would otherwise overflow the solver into inf.
+TEST(Motion, LoadsBeyondTheirBoundsAreRefusedWithLineAndColumn) {
+  const Model& m = model();
+  const std::vector<int> axes = default_constrained_axes(m);
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int rows = 1 + static_cast<int>(rng() % 6);
+    std::string motion = "m\ninDegrees=yes\nendheader\n" + kLabels, torques = "t\nendheader\ntime", hand =
+        "time,force.x,force.y,force.z,moment.x,moment.y,moment.z\n";
+    for (int a : axes) torques += "\t" + m.coordinates[a].name;
+    torques += "\n";
+    const int bad_row = static_cast<int>(rng() % rows), bad_axis = static_cast<int>(rng() % axes.size());
+    const int bad_hand = static_cast<int>(rng() % 6);
+    const bool negative = rng() % 2;
+    for (int r = 0; r < rows; ++r) {
+      const std::string t = std::to_string(0.01 * r);
+      motion += t + kRow;
+      torques += t;
+      for (size_t a = 0; a < axes.size(); ++a)
+        torques += r == bad_row && static_cast<int>(a) == bad_axis ? (negative ? "\t-2e6" : "\t1e300") : "\t1.5";
+      torques += "\n";
+      hand += t;
+      for (int k = 0; k < 6; ++k) hand += r == bad_row && k == bad_hand ? (k < 3 ? ",3e7" : ",-5e6") : ",1";
+      hand += "\n";
+    }
+    const Motion mo = motion_from_table(m, storage(motion), AngleUnit::degrees);
+    const InputError t = refusal([&] { torques_from_table(m, parse_table(torques, "t.sto", TableFormat::storage), axes, mo); });
+    EXPECT_EQ(t.line(), 4 + bad_row) << t.what();
+    EXPECT_EQ(t.field(), m.coordinates[axes[bad_axis]].name) << t.what();
+    EXPECT_NE(std::string(t.what()).find("N·m"), std::string::npos) << t.what();
+    const InputError h = refusal([&] { hand_loads_from_table(parse_table(hand, "h.csv", TableFormat::csv), mo); });
+    EXPECT_EQ(h.line(), 2 + bad_row) << h.what();
+    EXPECT_EQ(h.field(), std::string(bad_hand < 3 ? "force." : "moment.") + "xyz"[bad_hand % 3]) << h.what();
+  }
 }
 
 }  // namespace

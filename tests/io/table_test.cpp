@@ -65,6 +65,23 @@ TEST_P(RoundTrip, WrittenThenReadIsIdentical) {
 }
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("sto", "mot", "csv"));
 
+// A UTF-8 byte-order mark before any table (written by some Windows editors and spreadsheet
+// exports) reads as the same table, with the same line numbers.
+TEST_P(RoundTrip, ByteOrderMarkChangesNothing) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const std::string plain_path = temp_dir() + "/plain." + GetParam(), marked_path = temp_dir() + "/marked." + GetParam();
+    Table t = random_table(1 + static_cast<int>(seed * 7 % 40), 1 + static_cast<int>(seed % 6), seed);
+    write_table(plain_path, t);
+    std::ifstream in(plain_path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    write_text(marked_path, "\xEF\xBB\xBF" + text);
+    const Table plain = read_table(plain_path), marked = read_table(marked_path);
+    expect_same(plain, marked);
+    EXPECT_EQ(plain.lines, marked.lines);
+    EXPECT_EQ(plain.name, marked.name);
+  }
+}
+
 TEST(ReadTable, StorageVersion1AsWritten) {
   const Table t = parse_table(
       "walk\nversion=1\nnRows=2\nnColumns=3\ninDegrees=yes\nendheader\n"
@@ -172,6 +189,20 @@ TEST(ReadTable, FormatByExtensionAndMissingFile) {
     EXPECT_NE(std::string(e.what()).find(".sto"), std::string::npos);
   }
   EXPECT_THROW(read_table(temp_dir() + "/absent.sto"), InputError);
+}
+
+TEST(ReadTable, AFolderIsNamedAsOneWhateverItsName) {
+  for (const std::string name : {"motion_folder", "motion_folder.mot", "motion_folder.csv"}) {
+    const std::string folder = temp_dir() + "/" + name;
+    std::filesystem::create_directories(folder);
+    try {
+      read_table(folder, "--motion");
+      FAIL() << folder;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "--motion");
+      EXPECT_NE(std::string(e.what()).find("is a folder, not a file"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -127,8 +127,8 @@ TEST(LoadModel, NotANumber) {
 
 TEST(LoadModel, NegativeSize) {
   const Refusal r = refusal(edited("radii: [0.147, 0.2079, 0.0944]", "radii: [0.147, -0.2079, 0.0944]"));
-  EXPECT_EQ(r.field, "scapulothoracic.thorax.radii");
-  EXPECT_NE(r.message.find("positive"), std::string::npos);
+  EXPECT_EQ(r.field, "scapulothoracic.thorax.radii[1]");
+  EXPECT_NE(r.message.find("must be between 1e-05 and 10 m"), std::string::npos) << r.message;
 }
 
 TEST(LoadModel, UnknownUnits) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sinew/error.hpp"
+#include "sinew/input_limits.hpp"
 #include "sinew/model/near_names.hpp"
 
 namespace sinew {
@@ -104,6 +105,14 @@ Motion motion_from_table(const Model& model, const Table& table, AngleUnit undec
 
 namespace {
 
+// A load value, which must lie within `bounds` (input_limits.hpp).
+double bounded(const Table& table, int row, int column, const limits::Bounds& bounds) {
+  const double v = table.at(row, column);
+  const std::string problem = limits::check(v, bounds);
+  if (!problem.empty()) throw InputError(table.source, table.lines[row], table.columns[column], problem);
+  return v;
+}
+
 // A load table must be sampled at the motion's times, row for row.
 void require_motion_times(const Table& table, const Motion& motion, const char* what) {
   if (table.rows() != motion.frames()) {
@@ -149,7 +158,8 @@ HandLoadSeries hand_loads_from_table(const Table& table, const Motion& motion) {
   h.values.assign(static_cast<size_t>(table.rows()) * 6, 0.0);
   for (int r = 0; r < table.rows(); ++r)
     for (int i = 0; i < 6; ++i)
-      if (column_of[i] >= 0) h.values[r * 6 + i] = table.at(r, column_of[i]);
+      if (column_of[i] >= 0)
+        h.values[r * 6 + i] = bounded(table, r, column_of[i], i < 3 ? limits::kForce : limits::kTorque);
   return h;
 }
 
@@ -179,7 +189,7 @@ TorqueSeries torques_from_table(const Model& model, const Table& table, const st
   require_motion_times(table, motion, "torques");
   t.tau.resize(static_cast<size_t>(table.rows()) * axes.size());
   for (int r = 0; r < table.rows(); ++r)
-    for (size_t a = 0; a < axes.size(); ++a) t.tau[r * axes.size() + a] = table.at(r, column_of_axis[a]);
+    for (size_t a = 0; a < axes.size(); ++a) t.tau[r * axes.size() + a] = bounded(table, r, column_of_axis[a], limits::kTorque);
   return t;
 }
 

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
 #include "sinew/error.hpp"
+#include "sinew/io/parse_number.hpp"
+#include "sinew/io/text_file.hpp"
 
 namespace sinew {
 
@@ -28,12 +30,12 @@ std::string_view trim(std::string_view s) {
 // Walks the text line by line, counting lines from 1.
 class LineCursor {
  public:
-  explicit LineCursor(const std::string& text) : text_(text) {}
+  explicit LineCursor(std::string_view text) : text_(text) {}
   bool next(std::string_view& line) {
     if (at_ >= text_.size()) return false;
     const auto end = text_.find('\n', at_);
     const size_t stop = end == std::string::npos ? text_.size() : end;
-    line = std::string_view(text_).substr(at_, stop - at_);
+    line = text_.substr(at_, stop - at_);
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     at_ = stop + 1;
     ++number_;
@@ -42,7 +44,7 @@ class LineCursor {
   int number() const { return number_; }
 
  private:
-  const std::string& text_;
+  std::string_view text_;
   size_t at_ = 0;
   int number_ = 0;
 };
@@ -89,16 +91,10 @@ void parse_row(std::string_view line, int line_number, TableFormat format, const
     const std::string name = field(row.size());
     if (token.empty())
       throw InputError(source, line_number, name, "empty value (every row needs a number in every column)");
-    std::string_view digits = token;
-    if (digits.front() == '+') digits.remove_prefix(1);
-    double value = 0.0;
-    const auto [stop, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (error != std::errc() || stop != digits.data() + digits.size())
-      throw InputError(source, line_number, name, "'" + std::string(token) + "' is not a number");
-    if (!std::isfinite(value))
-      throw InputError(source, line_number, name,
-                       "'" + std::string(token) + "' is not allowed: every value must be finite (fill or cut gaps)");
-    row.push_back(value);
+    std::string why;
+    const std::optional<double> value = parse_finite_number(token, &why);
+    if (!value) throw InputError(source, line_number, name, why + ": every value must be a finite number (fill or cut gaps)");
+    row.push_back(*value);
     if (format == TableFormat::csv) {
       if (end >= n) break;
       at = end + 1;
@@ -179,9 +175,10 @@ TableFormat table_format_for_path(const std::string& path, const std::string& fi
   throw InputError(path, 0, field, "unknown table extension '" + ext + "': use .sto, .mot (OpenSim) or .csv");
 }
 
-Table parse_table(const std::string& text, const std::string& source, TableFormat format) {
+Table parse_table(const std::string& file_text, const std::string& source, TableFormat format) {
   Table table;
   table.source = source;
+  const std::string_view text = without_byte_order_mark(file_text);
   LineCursor cursor(text);
   StorageHeader header;
   if (format == TableFormat::storage) header = read_storage_header(cursor, source, table);
@@ -236,13 +233,9 @@ Table parse_table(const std::string& text, const std::string& source, TableForma
   return table;
 }
 
-Table read_table(const std::string& path) {
-  const TableFormat format = table_format_for_path(path, "");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open the file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_table(s.str(), path, format);
+Table read_table(const std::string& path, const std::string& field) {
+  const std::string text = read_text_file(path, field);  // first, so a folder is named as one
+  return parse_table(text, path, table_format_for_path(path, field));
 }
 
 }  // namespace sinew

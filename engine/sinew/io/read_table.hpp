@@ -8,10 +8,11 @@
 
 namespace sinew {
 
-// Reads `path`, choosing the format by its extension (table_format_for_path).
-Table read_table(const std::string& path);
+// Reads `path`, choosing the format by its extension (table_format_for_path); `field` names
+// the option that gave the path (e.g. "--motion") in messages.
+Table read_table(const std::string& path, const std::string& field = "");
 
-// Parses table text; `source` names it in messages.
+// Parses table text (a leading UTF-8 byte-order mark is dropped); `source` names it in messages.
 Table parse_table(const std::string& text, const std::string& source, TableFormat format);
 
 }  // namespace sinew

@@ -1,10 +1,11 @@
 // Model file loader: YAML text -> validated Model in SI units (docs/model_file.md).
 #include "sinew/model/load_model.hpp"
 
-#include <fstream>
 #include <map>
-#include <sstream>
 
+#include "sinew/input_limits.hpp"
+#include "sinew/io/text_file.hpp"
+#include "sinew/model/name_index.hpp"
 #include "sinew/model/near_names.hpp"
 #include "sinew/model/yaml_reader.hpp"
 
@@ -47,7 +48,7 @@ Units read_units(const YamlReader& r, const YAML::Node& root) {
 
 class Loader {
  public:
-  Loader(const std::string& file, const YAML::Node& root) : r_(file), root_(root) {}
+  Loader(const YamlReader& reader, const YAML::Node& root) : r_(reader), root_(root) {}
 
   Model load() {
     r_.expect_map(root_, "");
@@ -58,8 +59,8 @@ class Loader {
     m_.name = r_.text(r_.require(root_, "name", ""), "name");
     m_.source_file = r_.file();
     u_ = read_units(r_, root_);
-    if (root_["gravity"]) m_.gravity = r_.vec3(root_["gravity"], "gravity");
-    if (root_["max_stress"]) m_.default_max_stress = r_.positive(root_["max_stress"], "max_stress") * u_.stress;
+    if (root_["gravity"]) m_.gravity = r_.vec3(root_["gravity"], "gravity", 1.0, limits::kGravity);
+    if (root_["max_stress"]) m_.default_max_stress = r_.number(root_["max_stress"], "max_stress", u_.stress, limits::kMaxStress);
     read_bodies();
     read_joints();
     if (root_["scapulothoracic"]) read_scapulothoracic();
@@ -72,12 +73,8 @@ class Loader {
  private:
   int body(const YAML::Node& node, const std::string& field) const {
     const std::string name = r_.text(node, field);
-    const int i = m_.body_index(name);
-    if (i < 0) {
-      std::vector<std::string> names;
-      for (auto& b : m_.bodies) names.push_back(b.name);
-      r_.fail(node, field, "unknown body '" + name + "'" + suggest(name, names));
-    }
+    const int i = bodies_.find(name);
+    if (i < 0) r_.fail(node, field, "unknown body '" + name + "'" + suggest(name, bodies_.names()));
     return i;
   }
 
@@ -88,6 +85,7 @@ class Loader {
     std::vector<Body> raw;
     std::vector<std::string> parent_names;
     std::vector<YAML::Node> nodes;
+    NameIndex names;  // file order
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       std::string field = "bodies[" + std::to_string(i) + "]";
@@ -95,24 +93,14 @@ class Loader {
       Body b;
       b.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "bodies." + b.name;
-      for (auto& other : raw)
-        if (other.name == b.name) r_.fail(n["name"], field, "duplicate body name");
-      if (n["mass"]) {
-        b.mass = r_.number(n["mass"], field + ".mass") * u_.mass;
-        if (b.mass < 0.0) r_.fail(n["mass"], field + ".mass", "must not be negative");
-      }
-      if (n["centre_of_mass"]) b.centre_of_mass = r_.vec3(n["centre_of_mass"], field + ".centre_of_mass") * u_.length;
+      if (!names.add(b.name)) r_.fail(n["name"], field, "duplicate body name");
+      if (n["mass"]) b.mass = r_.number(n["mass"], field + ".mass", u_.mass, limits::kMass);
+      if (n["centre_of_mass"])
+        b.centre_of_mass = r_.vec3(n["centre_of_mass"], field + ".centre_of_mass", u_.length, limits::kPosition);
       parent_names.push_back(n["parent"] ? r_.text(n["parent"], field + ".parent") : "");
       raw.push_back(b);
       nodes.push_back(n);
     }
-    std::vector<std::string> names;
-    for (auto& b : raw) names.push_back(b.name);
-    auto index_of = [&](const std::string& n) {
-      for (size_t i = 0; i < names.size(); ++i)
-        if (names[i] == n) return static_cast<int>(i);
-      return -1;
-    };
     int root = -1;
     std::vector<int> parent(raw.size(), -1);
     for (size_t i = 0; i < raw.size(); ++i) {
@@ -123,33 +111,40 @@ class Loader {
         root = static_cast<int>(i);
         continue;
       }
-      parent[i] = index_of(parent_names[i]);
+      parent[i] = names.find(parent_names[i]);
       if (parent[i] < 0)
         r_.fail(nodes[i]["parent"], "bodies." + raw[i].name + ".parent",
-                "unknown body '" + parent_names[i] + "'" + suggest(parent_names[i], names));
+                "unknown body '" + parent_names[i] + "'" + suggest(parent_names[i], names.names()));
     }
     if (root < 0) r_.fail(list, "bodies", "no root body: exactly one body (the thorax) must have no parent");
-    // Every body must reach the root through its parents; a loop means a cyclic hierarchy.
-    for (size_t i = 0; i < raw.size(); ++i) {
-      std::string chain = raw[i].name;
-      int at = static_cast<int>(i);
-      for (size_t steps = 0; at != root; ++steps) {
-        at = parent[at];
-        chain += " -> " + raw[at].name;
-        if (steps > raw.size())
-          r_.fail(nodes[i]["parent"], "bodies." + raw[i].name + ".parent", "cyclic hierarchy: " + chain);
+    // Parent-first order, in one pass: each body in file order is placed after its chain of
+    // not yet placed ancestors. A chain that comes back to a body on it is a cyclic hierarchy.
+    enum class Mark { unseen, on_chain, placed };
+    std::vector<Mark> mark(raw.size(), Mark::unseen);
+    std::vector<int> order, chain, new_index(raw.size(), -1);
+    order.reserve(raw.size());
+    for (size_t start = 0; start < raw.size(); ++start) {
+      chain.clear();
+      for (int at = static_cast<int>(start); at >= 0 && mark[at] != Mark::placed; at = parent[at]) {
+        if (mark[at] == Mark::on_chain) {
+          std::string text = raw[at].name;
+          for (int b = parent[at]; b != at; b = parent[b]) text += " -> " + raw[b].name;
+          r_.fail(nodes[at]["parent"], "bodies." + raw[at].name + ".parent",
+                  "cyclic hierarchy: " + text + " -> " + raw[at].name);
+        }
+        mark[at] = Mark::on_chain;
+        chain.push_back(at);
+      }
+      for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+        mark[*it] = Mark::placed;
+        new_index[*it] = static_cast<int>(order.size());
+        order.push_back(*it);
       }
     }
-    // Parent-first order: repeatedly emit bodies whose parent is already placed.
-    std::vector<int> order{root};
-    while (order.size() < raw.size())
-      for (size_t i = 0; i < raw.size(); ++i)
-        if (std::find(order.begin(), order.end(), static_cast<int>(i)) == order.end() &&
-            std::find(order.begin(), order.end(), parent[i]) != order.end())
-          order.push_back(static_cast<int>(i));
     for (int old : order) {
       Body b = raw[old];
-      b.parent = parent[old] < 0 ? -1 : m_.body_index(raw[parent[old]].name);
+      b.parent = parent[old] < 0 ? -1 : new_index[parent[old]];
+      bodies_.add(b.name);
       m_.bodies.push_back(b);
     }
   }
@@ -157,7 +152,7 @@ class Loader {
   Transform frame(const YAML::Node& n, const std::string& field) {
     r_.allow_only(n, {"origin", "rotation"}, field);
     Transform t;
-    t.translation = r_.vec3(r_.require(n, "origin", field), field + ".origin") * u_.length;
+    t.translation = r_.vec3(r_.require(n, "origin", field), field + ".origin", u_.length, limits::kPosition);
     if (n["rotation"]) t.rotation = r_.rotation(n["rotation"], field + ".rotation");
     return t;
   }
@@ -171,10 +166,10 @@ class Loader {
     c.axis = axis;
     const YAML::Node range = r_.require(n, "range", field);
     if (!range.IsSequence() || range.size() != 2) r_.fail(range, field + ".range", "expected [lower, upper]");
-    c.lower = r_.number(range[0], field + ".range[0]") * u_.angle;
-    c.upper = r_.number(range[1], field + ".range[1]") * u_.angle;
+    c.lower = r_.number(range[0], field + ".range[0]", u_.angle, limits::kAngle);
+    c.upper = r_.number(range[1], field + ".range[1]", u_.angle, limits::kAngle);
     if (!(c.lower < c.upper)) r_.fail(range, field + ".range", "lower limit must be below the upper limit");
-    c.default_value = n["default"] ? r_.number(n["default"], field + ".default") * u_.angle : 0.0;
+    c.default_value = n["default"] ? r_.number(n["default"], field + ".default", u_.angle, limits::kAngle) : 0.0;
     if (c.default_value < c.lower || c.default_value > c.upper)
       r_.fail(n["default"], field + ".default", "default lies outside the range");
     m_.coordinates.push_back(c);
@@ -190,7 +185,7 @@ class Loader {
       Joint j;
       j.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "joints." + j.name;
-      if (m_.joint_index(j.name) >= 0) r_.fail(n["name"], field, "duplicate joint name");
+      if (!joints_.add(j.name)) r_.fail(n["name"], field, "duplicate joint name");
       const YAML::Node type = r_.require(n, "type", field);
       const std::string t = r_.text(type, field + ".type");
       if (t == "ball") j.type = JointType::ball;
@@ -243,12 +238,8 @@ class Loader {
     s.enabled = true;
     const YAML::Node joint = r_.require(n, "joint", field);
     const std::string jn = r_.text(joint, field + ".joint");
-    s.joint = m_.joint_index(jn);
-    if (s.joint < 0) {
-      std::vector<std::string> names;
-      for (auto& j : m_.joints) names.push_back(j.name);
-      r_.fail(joint, field + ".joint", "unknown joint '" + jn + "'" + suggest(jn, names));
-    }
+    s.joint = joints_.find(jn);
+    if (s.joint < 0) r_.fail(joint, field + ".joint", "unknown joint '" + jn + "'" + suggest(jn, joints_.names()));
     if (m_.joints[s.joint].type != JointType::ball) r_.fail(joint, field + ".joint", "must be a ball joint");
     s.scapula = body(r_.require(n, "scapula", field), field + ".scapula");
     if (m_.joints[s.joint].child != s.scapula)
@@ -259,20 +250,19 @@ class Loader {
     const YAML::Node thorax = r_.require(n, "thorax", field);
     r_.allow_only(thorax, {"body", "centre", "radii"}, field + ".thorax");
     s.thorax.body = body(r_.require(thorax, "body", field + ".thorax"), field + ".thorax.body");
-    s.thorax.centre = r_.vec3(r_.require(thorax, "centre", field + ".thorax"), field + ".thorax.centre") * u_.length;
-    const YAML::Node radii = r_.require(thorax, "radii", field + ".thorax");
-    s.thorax.radii = r_.vec3(radii, field + ".thorax.radii") * u_.length;
-    if (s.thorax.radii.minCoeff() <= 0.0) r_.fail(radii, field + ".thorax.radii", "radii must be positive");
+    s.thorax.centre = r_.vec3(r_.require(thorax, "centre", field + ".thorax"), field + ".thorax.centre", u_.length,
+                              limits::kPosition);
+    s.thorax.radii = r_.vec3(r_.require(thorax, "radii", field + ".thorax"), field + ".thorax.radii", u_.length, limits::kSize);
     const YAML::Node guides = r_.require(n, "guide_points", field);
     if (!guides.IsSequence() || guides.size() != 2)
       r_.fail(guides, field + ".guide_points", "expected two points [[x,y,z], [x,y,z]] (TS, AI)");
     for (int k = 0; k < 2; ++k)
-      s.guide_points[k] = r_.vec3(guides[k], field + ".guide_points[" + std::to_string(k) + "]") * u_.length;
+      s.guide_points[k] = r_.vec3(guides[k], field + ".guide_points[" + std::to_string(k) + "]", u_.length, limits::kPosition);
     if (n["rhythm"]) {
       const YAML::Node rh = n["rhythm"];
       r_.allow_only(rh, {"offset", "ratio"}, field + ".rhythm");
-      if (rh["offset"]) s.rhythm.offset = r_.number(rh["offset"], field + ".rhythm.offset") * u_.angle;
-      if (rh["ratio"]) s.rhythm.ratio = r_.number(rh["ratio"], field + ".rhythm.ratio");
+      if (rh["offset"]) s.rhythm.offset = r_.number(rh["offset"], field + ".rhythm.offset", u_.angle, limits::kAngle);
+      if (rh["ratio"]) s.rhythm.ratio = r_.number(rh["ratio"], field + ".rhythm.ratio", 1.0, limits::kRhythmRatio);
     }
     const Joint& j = m_.joints[s.joint];
     for (int k = 0; k < j.coordinate_count; ++k)
@@ -284,7 +274,7 @@ class Loader {
     const YAML::Node n = root_["hand"];
     r_.allow_only(n, {"body", "point"}, "hand");
     m_.hand_body = body(r_.require(n, "body", "hand"), "hand.body");
-    m_.hand_point = r_.vec3(r_.require(n, "point", "hand"), "hand.point") * u_.length;
+    m_.hand_point = r_.vec3(r_.require(n, "point", "hand"), "hand.point", u_.length, limits::kPosition);
   }
 
   void read_obstacles() {
@@ -297,28 +287,25 @@ class Loader {
       Obstacle o;
       o.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "obstacles." + o.name;
-      for (auto& other : m_.obstacles)
-        if (other.name == o.name) r_.fail(n["name"], field, "duplicate obstacle name");
+      if (!obstacles_.add(o.name)) r_.fail(n["name"], field, "duplicate obstacle name");
       o.body = body(r_.require(n, "body", field), field + ".body");
       const YAML::Node shape = r_.require(n, "shape", field);
       const std::string s = r_.text(shape, field + ".shape");
-      o.body_T_obstacle.translation = r_.vec3(r_.require(n, "centre", field), field + ".centre") * u_.length;
-      o.radius = r_.positive(r_.require(n, "radius", field), field + ".radius") * u_.length;
+      o.body_T_obstacle.translation = r_.vec3(r_.require(n, "centre", field), field + ".centre", u_.length, limits::kPosition);
+      o.radius = r_.number(r_.require(n, "radius", field), field + ".radius", u_.length, limits::kSize);
       if (s == "sphere") {
         o.shape = ObstacleShape::sphere;
         for (const char* k : {"axis", "length", "side"})
           if (n[k]) r_.fail(n[k], field + "." + k, "only cylinders have this field");
       } else if (s == "cylinder") {
         o.shape = ObstacleShape::cylinder;
-        o.length = r_.positive(r_.require(n, "length", field), field + ".length") * u_.length;
+        o.length = r_.number(r_.require(n, "length", field), field + ".length", u_.length, limits::kSize);
         const YAML::Node axis_node = r_.require(n, "axis", field);
-        Vec3 axis = r_.vec3(axis_node, field + ".axis");
-        if (axis.norm() < 1e-9) r_.fail(axis_node, field + ".axis", "zero-length axis");
-        axis.normalize();
+        Vec3 axis = direction(axis_node, field + ".axis");
         // Obstacle frame: z along the axis, x towards the permitted side (or any perpendicular).
         Vec3 x = axis.unitOrthogonal();
         if (n["side"]) {
-          Vec3 side = r_.vec3(n["side"], field + ".side");
+          Vec3 side = direction(n["side"], field + ".side");
           side -= side.dot(axis) * axis;
           if (side.norm() < 1e-9) r_.fail(n["side"], field + ".side", "must not be parallel to the axis");
           x = side.normalized();
@@ -338,7 +325,7 @@ class Loader {
     r_.allow_only(n, {"body", "point"}, field);
     PathPoint p;
     p.body = body(r_.require(n, "body", field), field + ".body");
-    p.position = r_.vec3(r_.require(n, "point", field), field + ".point") * u_.length;
+    p.position = r_.vec3(r_.require(n, "point", field), field + ".point", u_.length, limits::kPosition);
     return p;
   }
 
@@ -352,10 +339,9 @@ class Loader {
       Muscle mu;
       mu.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "muscles." + mu.name;
-      for (auto& other : m_.muscles)
-        if (other.name == mu.name) r_.fail(n["name"], field, "duplicate muscle name");
-      mu.pcsa = r_.positive(r_.require(n, "pcsa", field), field + ".pcsa") * u_.area;
-      mu.max_stress = n["max_stress"] ? r_.positive(n["max_stress"], field + ".max_stress") * u_.stress
+      if (!muscles_.add(mu.name)) r_.fail(n["name"], field, "duplicate muscle name");
+      mu.pcsa = r_.number(r_.require(n, "pcsa", field), field + ".pcsa", u_.area, limits::kPcsa);
+      mu.max_stress = n["max_stress"] ? r_.number(n["max_stress"], field + ".max_stress", u_.stress, limits::kMaxStress)
                                       : m_.default_max_stress;
       const int muscle_index = static_cast<int>(m_.muscles.size());
       const YAML::Node lines = r_.require(n, "lines", field);
@@ -370,7 +356,7 @@ class Loader {
         ActionLine line;
         line.name = r_.text(r_.require(ln, "name", lf), lf + ".name");
         lf = "lines." + line.name;
-        if (m_.line_index(line.name) >= 0) r_.fail(ln["name"], lf, "duplicate line name");
+        if (!lines_.add(line.name)) r_.fail(ln["name"], lf, "duplicate line name");
         line.muscle = muscle_index;
         line.origin = point(r_.require(ln, "origin", lf), lf + ".origin");
         line.insertion = point(r_.require(ln, "insertion", lf), lf + ".insertion");
@@ -381,6 +367,9 @@ class Loader {
           ++given;
         }
         if (ln["path"]) read_path(ln["path"], lf + ".path", line);
+        // Derived: F_max = fraction · PCSA · σ_max (seed eq. 6.3) must be a force a muscle has.
+        const std::string force = limits::check(line.pcsa_fraction * mu.pcsa * mu.max_stress, limits::kMuscleForce);
+        if (!force.empty()) r_.fail(n["pcsa"], field + ".pcsa", "F_max of line " + line.name + " = pcsa_fraction · pcsa · max_stress " + force);
         mu.lines.push_back(static_cast<int>(m_.lines.size()));
         m_.lines.push_back(line);
       }
@@ -400,12 +389,9 @@ class Loader {
       PathElement element;
       if (pe["obstacle"] && !pe["via"]) {
         const std::string name = r_.text(pe["obstacle"], ef + ".obstacle");
-        std::vector<std::string> names;
-        for (size_t o = 0; o < m_.obstacles.size(); ++o) {
-          names.push_back(m_.obstacles[o].name);
-          if (m_.obstacles[o].name == name) element.obstacle = static_cast<int>(o);
-        }
-        if (element.obstacle < 0) r_.fail(pe["obstacle"], ef + ".obstacle", "unknown obstacle '" + name + "'" + suggest(name, names));
+        element.obstacle = obstacles_.find(name);
+        if (element.obstacle < 0)
+          r_.fail(pe["obstacle"], ef + ".obstacle", "unknown obstacle '" + name + "'" + suggest(name, obstacles_.names()));
         element.kind = PathElement::Kind::obstacle;
       } else if (pe["via"] && !pe["obstacle"]) {
         element.kind = PathElement::Kind::via;
@@ -417,34 +403,36 @@ class Loader {
     }
   }
 
-  YamlReader r_;
-  YAML::Node root_;
+  // A direction: three finite numbers, not all (nearly) zero, made unit length without
+  // overflow (stableNorm), so [1e300, 1e300, 0] is the direction it says.
+  Vec3 direction(const YAML::Node& node, const std::string& field) const {
+    const Vec3 v = r_.vec3(node, field);
+    const double length = v.stableNorm();
+    if (!(length >= 1e-9)) r_.fail(node, field, "zero-length direction");
+    return v / length;
+  }
+
+  const YamlReader& r_;
+  const YAML::Node root_;
   Units u_;
   Model m_;
+  NameIndex bodies_, joints_, obstacles_, muscles_, lines_;  // in Model order
 };
 
 }  // namespace
 
 Model load_model_text(const std::string& text, const std::string& source_name) {
-  YAML::Node root;
+  const YamlReader reader(source_name);
+  const YAML::Node root = reader.parse(text);
   try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(source_name, e.mark.line + 1, "", "not valid YAML: " + e.msg);
-  }
-  try {
-    return Loader(source_name, root).load();
+    return Loader(reader, root).load();
   } catch (const YAML::Exception& e) {  // e.g. a scalar where a map is expected, deep inside
     throw InputError(source_name, e.mark.line + 1, "", e.msg);
   }
 }
 
 Model load_model(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "cannot open the model file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_model_text(buffer.str(), path);
+  return load_model_text(read_text_file(path, "", kLargestYamlFile), path);
 }
 
 Model load_default_model() { return load_model_text(kDefaultModelText, SINEW_DEFAULT_MODEL " (built in)"); }

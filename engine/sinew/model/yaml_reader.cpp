@@ -1,7 +1,11 @@
 #include "sinew/model/yaml_reader.hpp"
 
 #include <cmath>
+#include <set>
+#include <unordered_map>
 
+#include "sinew/io/parse_number.hpp"
+#include "sinew/io/text_file.hpp"
 #include "sinew/model/near_names.hpp"
 
 namespace sinew {
@@ -9,7 +13,59 @@ namespace sinew {
 namespace {
 // A frame's rotation must be orthonormal to this tolerance (docs/model_file.md).
 constexpr double kOrthonormalTolerance = 1e-6;
+
+std::string child_field(const std::string& field, const std::string& key) {
+  return field.empty() ? key : field + "." + key;
+}
 }  // namespace
+
+YAML::Node YamlReader::parse(const std::string& text, const std::string& what) const {
+  const std::string_view body = without_byte_order_mark(text);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = body.size() == text.size() ? YAML::LoadAll(text) : YAML::LoadAll(std::string(body));
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_, e.mark.line + 1, "", "not valid " + what + ": " + e.msg);
+  }
+  for (size_t d = 1; d < documents.size(); ++d)
+    if (!documents[d].IsNull())
+      fail(documents[d], "", "a second document (after '---'): the file must hold one, whose fields would be ignored");
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  refuse_duplicate_keys(root);
+  return root;
+}
+
+void YamlReader::refuse_duplicate_keys(const YAML::Node& root) const {
+  // Depth-first over every map and list (yaml-cpp bounds the depth at parse time). Aliases
+  // share their anchor's node, so each collection is visited once, keyed by its position.
+  std::set<int> visited;
+  struct Item {
+    YAML::Node node;
+    std::string field;
+  };
+  std::vector<Item> stack{{root, ""}};
+  while (!stack.empty()) {
+    const Item item = std::move(stack.back());
+    stack.pop_back();
+    const YAML::Node& node = item.node;
+    if (!node.IsMap() && !node.IsSequence()) continue;
+    if (!visited.insert(node.Mark().pos).second) continue;
+    if (node.IsSequence()) {
+      for (size_t i = 0; i < node.size(); ++i) stack.push_back({node[i], item.field + "[" + std::to_string(i) + "]"});
+      continue;
+    }
+    std::unordered_map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) continue;
+      const std::string& key = kv.first.Scalar();
+      const auto [at, fresh] = first_line.emplace(key, kv.first.Mark().line + 1);
+      if (!fresh)
+        fail(kv.first, child_field(item.field, key),
+             "key given twice (first on line " + std::to_string(at->second) + "): only one may be kept, so say it once");
+      stack.push_back({kv.second, child_field(item.field, key)});
+    }
+  }
+}
 
 void YamlReader::fail(const YAML::Node& at, const std::string& field, const std::string& message) const {
   const int line = at.IsDefined() ? at.Mark().line + 1 : 0;
@@ -19,19 +75,18 @@ void YamlReader::fail(const YAML::Node& at, const std::string& field, const std:
 YAML::Node YamlReader::require(const YAML::Node& node, const std::string& key, const std::string& field) const {
   expect_map(node, field);
   YAML::Node child = node[key];
-  if (!child.IsDefined() || child.IsNull()) fail(node, field.empty() ? key : field + "." + key, "missing");
+  if (!child.IsDefined() || child.IsNull()) fail(node, child_field(field, key), "missing");
   return child;
 }
 
 void YamlReader::allow_only(const YAML::Node& node, std::initializer_list<const char*> keys,
                             const std::string& field) const {
   expect_map(node, field);
-  const std::vector<std::string> valid(keys.begin(), keys.end());
   for (const auto& kv : node) {
     const auto key = kv.first.as<std::string>();
     bool known = false;
-    for (const auto& v : valid) known = known || v == key;
-    if (!known) fail(kv.first, field.empty() ? key : field + "." + key, "unknown field" + suggest(key, valid));
+    for (const char* v : keys) known = known || key == v;
+    if (!known) fail(kv.first, child_field(field, key), "unknown field" + suggest(key, {keys.begin(), keys.end()}));
   }
 }
 
@@ -50,14 +105,10 @@ std::string YamlReader::text(const YAML::Node& node, const std::string& field) c
 
 double YamlReader::number(const YAML::Node& node, const std::string& field) const {
   if (!node.IsScalar()) fail(node, field, "expected a number");
-  const std::string s = node.as<std::string>();
-  for (const char* special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", "-.inf", "-.Inf", "+.inf"})
-    if (s == special) fail(node, field, "'" + s + "' is not finite");
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0') fail(node, field, "'" + s + "' is not a number");
-  if (!std::isfinite(v)) fail(node, field, "'" + s + "' is not finite");
-  return v;
+  std::string why;
+  const std::optional<double> v = parse_finite_number(node.Scalar(), &why);
+  if (!v) fail(node, field, why);
+  return *v;
 }
 
 double YamlReader::positive(const YAML::Node& node, const std::string& field) const {
@@ -66,9 +117,25 @@ double YamlReader::positive(const YAML::Node& node, const std::string& field) co
   return v;
 }
 
+double YamlReader::number(const YAML::Node& node, const std::string& field, double scale,
+                          const limits::Bounds& bounds) const {
+  const double v = number(node, field) * scale;
+  const std::string problem = limits::check(v, bounds);
+  if (!problem.empty()) fail(node, field, problem + " (docs/model_file.md, Limits)");
+  return v;
+}
+
 Vec3 YamlReader::vec3(const YAML::Node& node, const std::string& field) const {
   if (!node.IsSequence() || node.size() != 3) fail(node, field, "expected a list of 3 numbers [x, y, z]");
   return {number(node[0], field + "[0]"), number(node[1], field + "[1]"), number(node[2], field + "[2]")};
+}
+
+Vec3 YamlReader::vec3(const YAML::Node& node, const std::string& field, double scale,
+                      const limits::Bounds& bounds) const {
+  if (!node.IsSequence() || node.size() != 3) fail(node, field, "expected a list of 3 numbers [x, y, z]");
+  Vec3 v;
+  for (int k = 0; k < 3; ++k) v[k] = number(node[k], field + "[" + std::to_string(k) + "]", scale, bounds);
+  return v;
 }
 
 Mat3 YamlReader::rotation(const YAML::Node& node, const std::string& field) const {
@@ -76,10 +143,25 @@ Mat3 YamlReader::rotation(const YAML::Node& node, const std::string& field) cons
   Mat3 r;
   for (int i = 0; i < 3; ++i) r.row(i) = vec3(node[i], field + "[" + std::to_string(i) + "]").transpose();
   const double error = (r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff();
-  if (error > kOrthonormalTolerance)
+  if (!(error <= kOrthonormalTolerance))  // also refuses entries whose products overflow (NaN)
     fail(node, field, "not orthonormal (|RᵀR − I| = " + std::to_string(error) + ", tolerance 1e-6)");
   if (r.determinant() < 0.0) fail(node, field, "left-handed (determinant −1): axes must be right-handed");
   return r;
+}
+
+std::vector<std::string> YamlReader::names(const YAML::Node& node, const std::string& field) const {
+  if (!node.IsSequence() || node.size() == 0) fail(node, field, "a non-empty list of names expected");
+  std::vector<std::string> out;
+  std::unordered_map<std::string, size_t> seen;
+  for (size_t i = 0; i < node.size(); ++i) {
+    const std::string name = text(node[i], field + "[" + std::to_string(i) + "]");
+    const auto [at, fresh] = seen.emplace(name, i);
+    if (!fresh)
+      fail(node[i], field + "[" + std::to_string(i) + "]",
+           "'" + name + "' appears twice (also " + field + "[" + std::to_string(at->second) + "]): names must be distinct");
+    out.push_back(name);
+  }
+  return out;
 }
 
 }  // namespace sinew
