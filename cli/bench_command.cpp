@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "json_writer.hpp"
 #include "sinew/batch/run_motion.hpp"
@@ -147,8 +148,9 @@ void add_bench_command(CLI::App& app, GlobalOptions& global) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand("bench", "Median time per pipeline stage on the model, in this process");
   cmd->add_flag("--json", o->json, "Print JSON");
-  cmd->add_option("--postures", o->postures, "Postures per round")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--rounds", o->rounds, "Rounds (the median is reported)")->check(CLI::PositiveNumber)->capture_default_str();
+  // Bounded so that a run stays within minutes and its motion within some 100 MB.
+  add_whole_number(*cmd, "--postures", o->postures, "Postures per round", 1, 1000000)->capture_default_str();
+  add_whole_number(*cmd, "--rounds", o->rounds, "Rounds (the median is reported)", 1, 1000)->capture_default_str();
   cmd->callback([&global, o] { run_bench(global, *o); });
 }
 

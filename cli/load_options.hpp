@@ -1,6 +1,8 @@
 #pragma once
 // Torques and loads on the command line: `--torque GH.z=-15 --torque UH=8` (N·m),
-// `--hand-load 0,-50,0` (N, world frame), `--hand-moment`, `--no-weights`, `--axes`, `--cost`.
+// `--hand-load 0,-50,0` (N, world frame), `--hand-moment`, `--no-weights`, `--axes`, `--cost`,
+// `--exponent`. An option that would change nothing (a criterion without loads, an exponent of
+// a criterion that has none) is refused rather than ignored.
 #include <string>
 #include <vector>
 
@@ -20,11 +22,19 @@ struct LoadOptions {
   std::string axes;                  // "SC.x,SC.z,..." (default: the seed's)
   std::string cost = "sum_squares";
   double exponent = 0.0;             // p of sum_power, n of stress, when --exponent is given
-  const CLI::Option* exponent_option = nullptr;  // says whether it was (NaN is a value, refused)
+  const CLI::Option* axes_option = nullptr;
+  const CLI::Option* cost_option = nullptr;
+  const CLI::Option* exponent_option = nullptr;
+  const CLI::Option* no_weights_option = nullptr;
 
   void add_to(CLI::App& command);
+  void add_axes_to(CLI::App& command);  // --axes alone (part of add_to)
   void add_cost_to(CLI::App& command);  // --cost and --exponent alone (part of add_to)
   bool requested() const { return !torques.empty() || !hand_load.empty() || !hand_moment.empty(); }
+  // Refuses criterion options when nothing is to be solved (`loads_given` says whether
+  // torques or loads were asked for; `loads_option` names how they are asked), and loads on a
+  // model without muscle lines.
+  void require_loads_for_criterion(const Model& model, bool loads_given, const std::string& loads_option) const;
   std::vector<int> constrained_axes(const Model& model) const;
   void set_cost(ActivationProblem& problem) const;
   // Requested torque per coordinate (N·m): the explicit --torque values plus, with a hand load,

@@ -3,31 +3,40 @@
 #include <exception>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"sinew: real-time musculoskeletal model of the right shoulder and arm"};
+  using namespace sinew::cli;
+  CLI::App app{"sinew: real-time musculoskeletal model of the right shoulder and arm.\n"
+               "Exit status: 0 done; 1 bad input (a file or value); 2 done, but some request has no solution\n"
+               "(infeasible, not converged, no scapula contact); 64 bad command line; 128+N stopped by signal N."};
   app.require_subcommand(1);
   app.fallthrough();  // global options may also follow the subcommand
   app.set_version_flag("--version", "sinew 0.1.0");
-  sinew::cli::GlobalOptions global;
+  GlobalOptions global;
   app.add_option("--model", global.model_file, "Model file (default: the built-in default model)");
 
   // One line per subcommand (each in its own file).
-  sinew::cli::add_pose_command(app, global);
-  sinew::cli::add_check_model_command(app, global);
-  sinew::cli::add_sweep_command(app, global);
-  sinew::cli::add_validate_command(app, global);
-  sinew::cli::add_solve_command(app, global);
-  sinew::cli::add_run_command(app, global);
-  sinew::cli::add_bench_command(app, global);
+  add_pose_command(app, global);
+  add_check_model_command(app, global);
+  add_sweep_command(app, global);
+  add_validate_command(app, global);
+  add_solve_command(app, global);
+  add_run_command(app, global);
+  add_bench_command(app, global);
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::RuntimeError& e) {  // a subcommand's own status (unsolved, interrupted)
+    return e.get_exit_code();
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
-  } catch (const std::exception& e) {
+  } catch (const CLI::ParseError& e) {  // the shape of the command line
+    app.exit(e);
+    return kExitUsageError;
+  } catch (const std::exception& e) {  // sinew::InputError and anything a file or value caused
     std::fprintf(stderr, "sinew: error: %s\n", e.what());
-    return 1;
+    return kExitInputError;
   }
-  return 0;
+  return kExitSuccess;
 }

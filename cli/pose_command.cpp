@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "load_options.hpp"
 #include "muscle_report.hpp"
 #include "posture_options.hpp"
@@ -25,10 +26,11 @@ struct PoseOptions {
   bool json = false;
 };
 
-// 0: solved or nothing asked; 2: the torques are infeasible or the solver failed.
+// kExitSuccess: solved or nothing asked; kExitUnsolved: the torques are infeasible or the solver failed.
 int run_pose(const GlobalOptions& global, const PoseOptions& options) {
   Model model = load_model_or_default(global.model_file);
   options.posture.adjust_model(model);
+  options.loads.require_loads_for_criterion(model, options.loads.requested(), "--torque or --hand-load");
   Data data = make_data(model);
   options.posture.apply(model, data);
   const Eigen::VectorXd asked = data.q;
@@ -41,7 +43,7 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
   ActivationProblem problem;
   ActivationSolver solver(static_cast<int>(axes.size()), static_cast<int>(model.lines.size()));
   FeasibleRanges ranges(static_cast<int>(axes.size()), static_cast<int>(model.lines.size()));
-  const bool solve = options.loads.requested() && !model.lines.empty();
+  const bool solve = options.loads.requested();
   if (solve) {
     const Eigen::VectorXd tau = options.loads.requested_torques(model, data);
     for (const std::string& t : options.loads.torques) {
@@ -71,7 +73,7 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
     if (!model.lines.empty()) std::printf("\n%s", lines_table(model, data, axes).c_str());
     if (solve) std::printf("%s", activations_table(model, report).c_str());
   }
-  return solve && report.solution->status != SolveStatus::optimal ? 2 : 0;
+  return solve && report.solution->status != SolveStatus::optimal ? kExitUnsolved : kExitSuccess;
 }
 }  // namespace
 

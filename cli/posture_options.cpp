@@ -2,25 +2,29 @@
 
 #include <cmath>
 
+#include "checked_options.hpp"
 #include "sinew/error.hpp"
-#include "sinew/model/near_names.hpp"
 
 namespace sinew::cli {
 
 namespace {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
-}
+// A held scapular rotation beyond a half turn is the same rotation as one within it.
+constexpr limits::Bounds kScapularRotation{-180.0, 180.0, "deg"};
+}  // namespace
 
 void PostureOptions::add_to(CLI::App& command) {
   command.add_option("--set", assignments, "Set a coordinate, in degrees: NAME=VALUE (e.g. GH.z=30, UH=90)");
   command.add_flag("--strict", strict, "Refuse coordinates outside their limits instead of clamping them");
-  command.add_option("--scapular-rotation", scapular_rotation_deg,
-                     "Hold the scapula's upward rotation (AC.z) at this angle, degrees, instead of the rhythm");
+  scapular_rotation_option =
+      add_number(command, "--scapular-rotation", scapular_rotation_deg,
+                 "Hold the scapula's upward rotation (AC.z) at this angle, degrees, instead of the rhythm", kScapularRotation);
 }
 
 void PostureOptions::adjust_model(Model& model) const {
-  if (std::isnan(scapular_rotation_deg)) return;
-  if (!std::isfinite(scapular_rotation_deg)) throw InputError("", 0, "--scapular-rotation", "must be a finite angle");
+  if (!given(scapular_rotation_option)) return;
+  if (!model.scapulothoracic.enabled)
+    throw InputError("", 0, "--scapular-rotation", "the model " + model.source_file + " has no scapulothoracic contact");
   model.scapulothoracic.rhythm.offset = scapular_rotation_deg * kDegree;
   model.scapulothoracic.rhythm.ratio = 0.0;
 }
@@ -32,35 +36,24 @@ std::string coordinate_names(const Model& model, bool user_only) {
   return s;
 }
 
-void PostureOptions::apply(const Model& model, Data& data) const {
-  std::vector<std::string> names;
-  for (const auto& c : model.coordinates)
-    if (c.driver == CoordinateDriver::user) names.push_back(c.name);
-  for (const std::string& a : assignments) {
-    const auto eq = a.find('=');
-    if (eq == std::string::npos)
-      throw InputError("", 0, "--set " + a, "expected NAME=DEGREES, e.g. GH.z=30");
-    const std::string name = a.substr(0, eq), text = a.substr(eq + 1);
-    const int i = model.coordinate_index(name);
-    if (i < 0) throw InputError("", 0, "--set " + a, "unknown coordinate '" + name + "'" + suggest(name, names));
-    const Coordinate& c = model.coordinates[i];
-    if (c.driver != CoordinateDriver::user)
-      throw InputError("", 0, "--set " + a,
-                       "'" + name + "' is solved by the scapulothoracic contact, not set; valid: " +
-                           coordinate_names(model, true) + " (--scapular-rotation holds AC.z)");
-    char* end = nullptr;
-    const double deg = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(deg))
-      throw InputError("", 0, "--set " + a, "'" + text + "' is not a finite number of degrees");
-    const double v = deg * kDegree;
-    if (strict && (v < c.lower || v > c.upper)) {
-      char range[96];
-      std::snprintf(range, sizeof range, "%.6g is outside the limits [%.6g, %.6g] degrees (--strict)", deg,
-                    c.lower / kDegree, c.upper / kDegree);
-      throw InputError("", 0, "--set " + a, range);
-    }
-    data.q[i] = v;
+void PostureOptions::within_limits(const Model& model, int c, double radians, double shown,
+                                   const std::string& field) const {
+  const Coordinate& coordinate = model.coordinates[c];
+  if (!strict || (radians >= coordinate.lower && radians <= coordinate.upper)) return;
+  char range[128];
+  std::snprintf(range, sizeof range, "%.6g is outside the limits of %s, [%.6g, %.6g] degrees (--strict)", shown,
+                coordinate.name.c_str(), coordinate.lower / kDegree, coordinate.upper / kDegree);
+  throw InputError("", 0, field, range);
+}
+
+std::vector<int> PostureOptions::apply(const Model& model, Data& data) const {
+  std::vector<int> set;
+  for (const CoordinateValue& v : parse_coordinate_values(model, assignments, "--set", "degrees", kAnyFinite, true)) {
+    within_limits(model, v.coordinate, v.value * kDegree, v.value, "--set " + v.text);
+    data.q[v.coordinate] = v.value * kDegree;
+    set.push_back(v.coordinate);
   }
+  return set;
 }
 
 }  // namespace sinew::cli

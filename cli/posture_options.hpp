@@ -1,5 +1,7 @@
 #pragma once
-// Posture on the command line: `--set GH.z=30 --set UH=90` (degrees), `--strict`.
+// Posture on the command line: `--set GH.z=30 --set UH=90` (degrees), `--strict`,
+// `--scapular-rotation`. Values beyond a coordinate's limits are clamped (and reported by the
+// command), or refused with --strict: apply() and within_limits() are the one place that decides.
 #include <string>
 #include <vector>
 
@@ -13,14 +15,19 @@ namespace sinew::cli {
 struct PostureOptions {
   std::vector<std::string> assignments;  // "NAME=DEGREES"
   bool strict = false;                   // refuse values outside the limits instead of clamping
-  double scapular_rotation_deg = NAN;    // overrides the rhythm: AC.z held at this value
+  double scapular_rotation_deg = 0.0;    // overrides the rhythm: AC.z held at this value, when given
+  const CLI::Option* scapular_rotation_option = nullptr;
 
   void add_to(CLI::App& command);
   // Applies model-level overrides (the scapular rotation) to a copy of the model.
   void adjust_model(Model& model) const;
-  // Writes the assignments into data.q; throws InputError for unknown names, malformed
-  // values, AC coordinates (solved, not set) and, with --strict, values beyond the limits.
-  void apply(const Model& model, Data& data) const;
+  // Writes the assignments into data.q; throws InputError for unknown names, malformed or
+  // repeated values, AC coordinates (solved, not set) and, with --strict, values beyond the
+  // limits. Returns the coordinates set.
+  std::vector<int> apply(const Model& model, Data& data) const;
+  // With --strict, throws InputError naming `field` when `radians` lies beyond the limits of
+  // coordinate `c`; `shown` is the value as the user wrote it (degrees).
+  void within_limits(const Model& model, int c, double radians, double shown, const std::string& field) const;
 };
 
 // "SC.z, SC.y, ..." for messages.

@@ -4,6 +4,10 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include <CLI/CLI.hpp>
+
+#include "exit_codes.hpp"
+
 namespace sinew::cli {
 
 namespace {
@@ -23,10 +27,10 @@ Vec3 euler_zyx_angles(const Mat3& r) {
 void require_scapula_solved(const Data& data) {
   const auto& s = data.scapulothoracic;
   if (s.status == ScapulothoracicStatus::converged || s.status == ScapulothoracicStatus::disabled) return;
-  throw std::runtime_error(std::string("scapulothoracic contact: ") + to_string(s.status) +
-                           ": no AC angles put both guide points on the posterior thorax surface at this SC/GH "
-                           "posture (closest first-order distance " + format("%.3g", s.residual) +
-                           " m); no pose is reported");
+  std::fprintf(stderr, "sinew: no solution: scapulothoracic contact: %s: no AC angles put both guide points on the "
+               "posterior thorax surface at this SC/GH posture (closest first-order distance %.3g m); no pose is "
+               "reported\n", to_string(s.status), s.residual);
+  throw CLI::RuntimeError(kExitUnsolved);
 }
 
 std::string kinematics_table(const Model& model, const Data& data, const Eigen::VectorXd& asked) {

@@ -17,7 +17,8 @@ Vec3 euler_zyx_angles(const Mat3& r);
 std::string kinematics_table(const Model& model, const Data& data, const Eigen::VectorXd& asked);
 void kinematics_json(JsonWriter& json, const Model& model, const Data& data, const Eigen::VectorXd& asked);
 
-// Throws std::runtime_error when the scapulothoracic solve did not give a pose.
+// When the scapulothoracic solve gave no pose: says so on stderr and ends the command with
+// kExitUnsolved (a posture the model cannot take is not a wrong input).
 void require_scapula_solved(const Data& data);
 
 }  // namespace sinew::cli

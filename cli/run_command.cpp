@@ -10,13 +10,16 @@
 #include <memory>
 #include <thread>
 
+#include "checked_options.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "load_options.hpp"
 #include "sinew/batch/motion.hpp"
 #include "sinew/batch/run_motion.hpp"
 #include "sinew/error.hpp"
 #include "sinew/io/atomic_file.hpp"
 #include "sinew/io/read_table.hpp"
+#include "sinew/io/text_file.hpp"
 #include "sinew/io/write_table.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/optimisation/problem_file.hpp"  // to_string(Cost)
@@ -38,8 +41,10 @@ extern "C" void on_interrupt(int signal) {
   interrupt_signal = signal;
   interrupted = true;
 }
-// The shell's convention for a program stopped by a signal: 128 + its number (130 for SIGINT).
-constexpr int kSignalExitBase = 128;
+// More threads than this many per core only share the cores, and far more would exhaust them.
+constexpr int kThreadsPerCore = 4;
+
+int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 // Refuses an output that is one of the inputs (it would be replaced by the results).
 void refuse_overwriting_inputs(const std::string& out, const std::vector<std::pair<std::string, std::string>>& inputs) {
@@ -99,6 +104,7 @@ std::string at_frame(const Motion& m, long f) {
 void run(const GlobalOptions& global, const RunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   if (o.angles != "deg" && o.angles != "rad") throw InputError("", 0, "--angles", "must be deg or rad");
+  check_output_file(o.out, "--out");
   refuse_overwriting_inputs(o.out, {{"--motion", o.motion}, {"--torques", o.torques}, {"--hand-load", o.hand_load},
                                     {"--model", global.model_file}});
   const TableFormat format = table_format_for_path(o.out, "--out");
@@ -107,20 +113,21 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   ActivationProblem criterion;  // checked before any file is read
   o.criterion.set_cost(criterion);
   const Model model = load_model_or_default(global.model_file);
-  const Motion motion =
-      motion_from_table(model, read_table(o.motion), o.angles == "deg" ? AngleUnit::degrees : AngleUnit::radians);
+  o.criterion.require_loads_for_criterion(model, !o.torques.empty() || !o.hand_load.empty(), "--torques or --hand-load");
+  const Motion motion = motion_from_table(model, read_table(o.motion, "--motion"),
+                                          o.angles == "deg" ? AngleUnit::degrees : AngleUnit::radians);
   RunLoads loads;
   loads.axes = o.criterion.constrained_axes(model);
   std::unique_ptr<TorqueSeries> torques;
   std::unique_ptr<HandLoadSeries> hand;
   if (!o.torques.empty()) {
-    torques = std::make_unique<TorqueSeries>(torques_from_table(model, read_table(o.torques), loads.axes, motion));
+    torques = std::make_unique<TorqueSeries>(torques_from_table(model, read_table(o.torques, "--torques"), loads.axes, motion));
     for (const auto& c : torques->ignored)
       std::fprintf(stderr, "sinew run: note: %s: column '%s' is not a constrained axis; ignored\n", o.torques.c_str(), c.c_str());
     loads.torques = torques.get();
   }
   if (!o.hand_load.empty()) {
-    hand = std::make_unique<HandLoadSeries>(hand_loads_from_table(read_table(o.hand_load), motion));
+    hand = std::make_unique<HandLoadSeries>(hand_loads_from_table(read_table(o.hand_load, "--hand-load"), motion));
     loads.hand = hand.get();
   }
 
@@ -129,7 +136,10 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   settings.exponent = criterion.exponent;
   settings.lengths = o.lengths;
   settings.moment_arms = o.moment_arms;
-  settings.threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.threads = o.threads > 0 ? o.threads : cores();
+  if (settings.threads > cores())
+    std::fprintf(stderr, "sinew run: note: %d threads on %d cores: the threads beyond %d only share the cores\n",
+                 settings.threads, cores(), cores());
   settings.cancel = &interrupted;
 
   TableHeader header;
@@ -159,7 +169,7 @@ void run(const GlobalOptions& global, const RunOptions& o) {
     if (!interrupted) throw;
     // The temporary output is removed when `file` goes out of scope: nothing is written.
     std::fprintf(stderr, "sinew run: interrupted; %s not written\n", o.out.c_str());
-    throw CLI::RuntimeError(kSignalExitBase + interrupt_signal.load());
+    throw CLI::RuntimeError(kExitSignalBase + interrupt_signal.load());
   }
   std::signal(SIGINT, previous_int);
   std::signal(SIGTERM, previous_term);
@@ -177,6 +187,11 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   if (s.clamped_frames)
     std::printf("  frames with coordinates clamped to their limits: %ld (first at %s)\n", s.clamped_frames,
                 at_frame(motion, s.first_clamped).c_str());
+  // As `sinew pose`: the results are written, but frames without a solution make the status 2.
+  if (s.infeasible || s.not_converged || s.invalid_postures) {
+    std::fflush(stdout);
+    throw CLI::RuntimeError(kExitUnsolved);
+  }
 }
 
 }  // namespace
@@ -188,11 +203,11 @@ void add_run_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--torques", o->torques, "Joint torques over time, N·m, at the motion's times (.sto, .mot or .csv)");
   cmd->add_option("--hand-load", o->hand_load, "Hand force (and moment) over time, thorax frame, instead of torques; segment weights are added");
   cmd->add_option("--out", o->out, "Results table; .sto (OpenSim) or .csv by extension")->required();
-  cmd->add_option("--axes", o->criterion.axes, "Constrained axes, e.g. SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR (the default)");
+  o->criterion.add_axes_to(*cmd);
   o->criterion.add_cost_to(*cmd);
   cmd->add_flag("--moment-arms", o->moment_arms, "Also write every line's moment arms, m");
   cmd->add_flag("--lengths", o->lengths, "Also write every line's length, m");
-  cmd->add_option("--threads", o->threads, "Threads (default: every core)")->check(CLI::NonNegativeNumber);
+  add_whole_number(*cmd, "--threads", o->threads, "Threads (default 0: every core)", 0, kThreadsPerCore * cores());
   cmd->add_option("--angles", o->angles, "Angle unit of motion tables that do not declare one (CSV): deg or rad")
       ->capture_default_str();
   cmd->callback([&global, o] { run(global, *o); });

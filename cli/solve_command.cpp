@@ -1,11 +1,12 @@
 // `sinew solve --problem FILE [--json]`: static optimisation of a generic problem
 // (torque-per-activation matrix, requested torques, cost), with the feasible range of every
-// axis. Exit status: 0 solved, 2 infeasible or not converged (the report is still printed),
-// 1 bad input.
+// axis. Exit status (exit_codes.hpp): 0 solved, 2 infeasible or not converged (the report is
+// still printed), 1 bad input.
 #include <cstdio>
 #include <string>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
 #include "sinew/optimisation/feasible_range.hpp"
 #include "sinew/optimisation/problem_file.hpp"
@@ -13,8 +14,6 @@
 namespace sinew::cli {
 
 namespace {
-
-constexpr int exit_unsolved = 2;
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";
@@ -96,7 +95,7 @@ void add_solve_command(CLI::App& app, GlobalOptions& /*global*/) {
     if (options->json) print_json(file, s, ranges.ranges());
     else print_table(file, s, ranges.ranges());
     std::fflush(stdout);
-    if (s.status != SolveStatus::optimal) throw CLI::RuntimeError(exit_unsolved);
+    if (s.status != SolveStatus::optimal) throw CLI::RuntimeError(kExitUnsolved);
   });
 }
 

@@ -1,23 +1,29 @@
 // `sinew sweep`: step one coordinate through a range and tabulate every line's length and
 // moment arm about it (or about another coordinate), the other coordinates held.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "posture_options.hpp"
 #include "report.hpp"
 #include "sinew/error.hpp"
 #include "sinew/evaluate.hpp"
 #include "sinew/model/load_model.hpp"
+#include "sinew/model/near_names.hpp"
 #include "sinew/muscles/moment_arms.hpp"
 
 namespace sinew::cli {
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
+// A sweep longer than this is a mistake in --step (a degree in 1000 steps is 100 000 over 100°).
+constexpr int kLargestSweep = 100000;
+constexpr limits::Bounds kStep{1e-6, 3600.0, "deg"};
 
 struct SweepOptions {
   PostureOptions posture;
@@ -47,6 +53,19 @@ bool crosses(const Model& model, int line, int joint) {
   return distal && proximal;
 }
 
+// The sweep's steps from `from` to `to` (degrees), refused beyond kLargestSweep steps.
+int step_count(const SweepOptions& o) {
+  if (o.to < o.from) throw InputError("", 0, "--to", "must not be below --from");
+  const double steps = std::floor((o.to - o.from) / o.step + 1e-9) + 1.0;
+  if (!(steps <= kLargestSweep)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%g to %g every %g degrees is %.3g steps; at most %d", o.from, o.to, o.step, steps,
+                  kLargestSweep);
+    throw InputError("", 0, "--step", text);
+  }
+  return static_cast<int>(steps);
+}
+
 void run_sweep(const GlobalOptions& global, const SweepOptions& o) {
   Model model = load_model_or_default(global.model_file);
   o.posture.adjust_model(model);
@@ -54,27 +73,35 @@ void run_sweep(const GlobalOptions& global, const SweepOptions& o) {
   if (model.coordinates[swept].driver != CoordinateDriver::user)
     throw InputError("", 0, "--coordinate", o.coordinate + " is solved by the scapulothoracic contact, not set");
   const int about = o.about.empty() ? swept : find_user_coordinate(model, o.about, "--about");
-  if (!(o.step > 0.0)) throw InputError("", 0, "--step", "must be positive");
   if (o.method != "exact" && o.method != "constrained" && o.method != "seed")
     throw InputError("", 0, "--method", "one of exact, constrained, seed");
+  const int n_steps = step_count(o);
+  // Under --strict the whole range must lie within the limits (its ends are its extremes).
+  const double last = o.from + (n_steps - 1) * o.step;
+  o.posture.within_limits(model, swept, o.from * kDeg, o.from, "--from");
+  o.posture.within_limits(model, swept, last * kDeg, last, "--to");
 
   std::vector<int> lines;
   if (o.lines.empty()) {
     for (int l = 0; l < static_cast<int>(model.lines.size()); ++l)
       if (crosses(model, l, model.coordinates[about].joint)) lines.push_back(l);
   } else {
+    std::vector<std::string> names;
+    for (const ActionLine& l : model.lines) names.push_back(l.name);
     for (const std::string& n : o.lines) {
       const int l = model.line_index(n);
-      if (l < 0) throw InputError("", 0, "--lines", "unknown line '" + n + "'");
+      if (l < 0) throw InputError("", 0, "--lines", "unknown line '" + n + "'" + suggest(n, names));
+      if (std::find(lines.begin(), lines.end(), l) != lines.end())
+        throw InputError("", 0, "--lines", "'" + n + "' is given twice");
       lines.push_back(l);
     }
   }
 
   Data data = make_data(model);
-  o.posture.apply(model, data);
+  for (const int c : o.posture.apply(model, data))
+    if (c == swept)
+      throw InputError("", 0, "--set", "sets " + o.coordinate + ", which --coordinate sweeps: leave it out of --set");
   Eigen::MatrixXd arms(model.coordinates.size(), model.lines.size());
-  const int n_steps = static_cast<int>(std::floor((o.to - o.from) / o.step + 1e-9)) + 1;
-  if (n_steps < 1) throw InputError("", 0, "--to", "must not be below --from");
 
   JsonWriter json;
   if (o.json) {
@@ -84,41 +111,59 @@ void run_sweep(const GlobalOptions& global, const SweepOptions& o) {
     for (int l : lines) json.value(model.lines[l].name);
     json.end_array().key("steps").begin_array();
   } else if (o.csv) {
-    std::printf("%s_deg,line,length_m,moment_arm_m,max_torque_Nm\n", o.coordinate.c_str());
+    std::printf("%s_deg,line,length_m,moment_arm_m,max_torque_Nm,asked_deg\n", o.coordinate.c_str());
   } else {
     std::printf("sinew sweep: %s from %g to %g deg; moment arms about %s (%s), mm\n\n%8s", model.name.c_str(), o.from,
                 o.to, model.coordinates[about].name.c_str(), o.method.c_str(), "deg");
     for (int l : lines) std::printf(" %*s", std::max<int>(8, model.lines[l].name.size()), model.lines[l].name.c_str());
     std::printf("\n");
   }
+  int clamped = 0, held_clamped = 0;
   for (int k = 0; k < n_steps; ++k) {
-    const double deg = o.from + k * o.step;
-    data.q[swept] = deg * kDeg;
-    evaluate(model, data);
+    const double asked = o.from + k * o.step;
+    data.q[swept] = asked * kDeg;
+    evaluate(model, data);  // clamps data.q to the limits (kinematics/limits.cpp)
     require_scapula_solved(data);
+    // Every value is labelled with the angle used: beyond the limits that is the limit.
+    const double deg = data.q[swept] / kDeg;
+    const bool was_clamped = data.limit_report[swept] != LimitReport::within;
+    clamped += was_clamped;
+    for (size_t c = 0; c < model.coordinates.size(); ++c)
+      held_clamped += static_cast<int>(c) != swept && k == 0 && data.limit_report[c] != LimitReport::within;
     if (o.method == "exact") arms = data.moment_arms;
     else if (o.method == "constrained") compute_constrained_moment_arms(model, data, arms);
     else compute_moment_arms_seed_method(model, data, arms);
     if (o.json) {
-      json.begin_object().key("deg").value(deg).key("length_m").begin_array();
+      json.begin_object().key("deg").value(deg).key("asked_deg").value(asked).key("clamped").value(was_clamped);
+      json.key("length_m").begin_array();
       for (int l : lines) json.value(data.lines[l].length);
       json.end_array().key("moment_arm_m").begin_array();
       for (int l : lines) json.value(arms(about, l));
       json.end_array().end_object();
     } else if (o.csv) {
       for (int l : lines)
-        std::printf("%g,%s,%.9g,%.9g,%.9g\n", deg, model.lines[l].name.c_str(), data.lines[l].length, arms(about, l),
-                    model.max_force(l) * arms(about, l));
+        std::printf("%.9g,%s,%.9g,%.9g,%.9g,%.9g\n", deg, model.lines[l].name.c_str(), data.lines[l].length,
+                    arms(about, l), model.max_force(l) * arms(about, l), asked);
     } else {
       std::printf("%8.2f", deg);
       for (int l : lines) std::printf(" %*.2f", std::max<int>(8, model.lines[l].name.size()), 1e3 * arms(about, l));
-      std::printf("\n");
+      std::printf(was_clamped ? "  clamped (asked %.2f)\n" : "\n", asked);
     }
   }
   if (o.json) {
     json.end_array().end_object();
     std::printf("%s\n", json.str().c_str());
   }
+  std::fflush(stdout);
+  const Coordinate& c = model.coordinates[swept];
+  if (clamped)
+    std::fprintf(stderr,
+                 "sinew sweep: note: %d of %d steps lie beyond %s's limits [%g, %g] deg: clamped, and labelled with "
+                 "the angle used (--strict refuses them)\n",
+                 clamped, n_steps, c.name.c_str(), c.lower / kDeg, c.upper / kDeg);
+  if (held_clamped)
+    std::fprintf(stderr, "sinew sweep: note: %d --set coordinate%s clamped to %s limits (--strict refuses them)\n",
+                 held_clamped, held_clamped > 1 ? "s" : "", held_clamped > 1 ? "their" : "its");
 }
 }  // namespace
 
@@ -126,9 +171,9 @@ void add_sweep_command(CLI::App& app, GlobalOptions& global) {
   auto o = std::make_shared<SweepOptions>();
   CLI::App* cmd = app.add_subcommand("sweep", "Step one coordinate through a range; tabulate line lengths and moment arms");
   cmd->add_option("--coordinate", o->coordinate, "Coordinate to sweep (e.g. UH, GH.z)")->required();
-  cmd->add_option("--from", o->from, "First value, degrees")->required();
-  cmd->add_option("--to", o->to, "Last value, degrees")->required();
-  cmd->add_option("--step", o->step, "Step, degrees (default 5)");
+  add_number(*cmd, "--from", o->from, "First value, degrees", kAnyFinite)->required();
+  add_number(*cmd, "--to", o->to, "Last value, degrees", kAnyFinite)->required();
+  add_number(*cmd, "--step", o->step, "Step, degrees (default 5)", kStep);
   cmd->add_option("--about", o->about, "Report moment arms about this coordinate (default: the swept one)");
   cmd->add_option("--lines", o->lines, "Lines to report (default: every line crossing the joint)")->delimiter(',');
   cmd->add_option("--method", o->method,

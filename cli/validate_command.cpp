@@ -7,11 +7,13 @@
 #include <memory>
 #include <string>
 
+#include "checked_options.hpp"
 #include "commands.hpp"
 #include "json_writer.hpp"
 #include "report.hpp"
 #include "sinew/error.hpp"
 #include "sinew/evaluate.hpp"
+#include "sinew/io/text_file.hpp"
 #include "sinew/model/load_model.hpp"
 #include "validate.hpp"
 
@@ -21,10 +23,14 @@ namespace {
 using namespace validation;
 
 struct ValidateOptions {
-  double humerus_length = 0.0;  // m; > 0 scales model moment arms by this / model humerus length
+  double humerus_length = 0.0;  // m, when given: scales model moment arms by this / model humerus length
+  const CLI::Option* humerus_length_option = nullptr;
   bool json = false;
   std::string plots;            // folder for the PNGs, when given
 };
+
+// An adult humerus is some 0.3 m long; outside these bounds the length is in the wrong unit.
+constexpr limits::Bounds kHumerusLength{0.05, 1.0, "m"};
 
 const char* plane_name(Plane p) { return p == Plane::coronal_abduction ? "abduction" : "flexion"; }
 
@@ -152,6 +158,7 @@ void write_json(const Model& model, double humerus, double scale, const std::vec
 }
 
 void run_validate(const GlobalOptions& global, const ValidateOptions& o) {
+  if (!o.plots.empty()) check_output_folder(o.plots, "--plots");
   const Model model = load_model_or_default(global.model_file);
   // Humerus length: GH centre to elbow centre, at the default posture.
   Data data = make_data(model);
@@ -160,7 +167,7 @@ void run_validate(const GlobalOptions& global, const ValidateOptions& o) {
   const int gh = model.joint_index("GH"), uh = model.joint_index("UH");
   if (gh < 0 || uh < 0) throw InputError(model.source_file, 0, "joints", "validation needs joints GH and UH");
   const double humerus = (data.world_T_reference[uh].translation - data.world_T_reference[gh].translation).norm();
-  const double scale = o.humerus_length > 0.0 ? o.humerus_length / humerus : 1.0;
+  const double scale = given(o.humerus_length_option) ? o.humerus_length / humerus : 1.0;
 
   const std::vector<ElbowComparison> elbow = compare_elbow(model, scale);
   const ShoulderResults shoulder = compare_shoulder(model, scale);
@@ -181,8 +188,10 @@ void run_validate(const GlobalOptions& global, const ValidateOptions& o) {
 void add_validate_command(CLI::App& app, GlobalOptions& global) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Compare the model's moment arms with published data (docs/validation.md)");
-  cmd->add_option("--humerus-length", o->humerus_length,
-                  "Scale the model's moment arms to this humerus length, m (the seed used 0.303 for Murray 1995)");
+  o->humerus_length_option =
+      add_number(*cmd, "--humerus-length", o->humerus_length,
+                 "Scale the model's moment arms to this humerus length, m (the seed used 0.303 for Murray 1995)",
+                 kHumerusLength);
   cmd->add_option("--plots", o->plots, "Write the comparison plots (PNG) into this folder (docs/img for the docs)");
   cmd->add_flag("--json", o->json, "JSON instead of tables");
   cmd->callback([&global, o] { run_validate(global, *o); });

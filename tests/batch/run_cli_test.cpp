@@ -95,6 +95,25 @@ TEST_F(RunCli, AgreesWithPoseFrameByFrame) {
   }
 }
 
+TEST_F(RunCli, InfeasibleFramesAreWrittenAndExitTwoAsPoseDoes) {
+  const std::string motion = file("two.mot",
+                                  "two\nversion=1\ninDegrees=yes\nendheader\n"
+                                  "time\tSC.z\tSC.y\tSC.x\tGH.z\tGH.y\tGH.x\tUH\tUR\n"
+                                  "0\t10\t-30\t25\t40\t10\t20\t90\t0\n"
+                                  "0.5\t20\t-25\t20\t70\t-20\t60\t30\t45\n");
+  // Frame 2 asks the elbow for 500 N·m, which `sinew pose --torque UH=500` finds infeasible.
+  const std::string torques = file("torques.csv", "time,SC_x,SC_z,GH_x,GH_y,GH_z,UH,UR\n0,0,0,0,0,0,5,0\n0.5,0,0,0,0,0,500,0\n");
+  const std::string out = (dir / "out.csv").string();
+  const CliRun r = cli("run --motion " + motion + " --torques " + torques + " --out " + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("infeasible frames: 1"), std::string::npos) << r.output;
+  const Table t = read_table(out);  // written all the same
+  ASSERT_EQ(t.rows(), 2);
+  EXPECT_EQ(t.at(0, t.column_index("status")), 0.0);
+  EXPECT_EQ(t.at(1, t.column_index("status")), 1.0);
+  EXPECT_EQ(t.at(1, t.column_index("UH.failing")), 1.0);
+}
+
 TEST_F(RunCli, BadMotionNamesFileLineColumnAndWritesNothing) {
   const std::string motion = file("bad.csv", "time,SC.z,SC.y,SC.x,GH.z,GH.y,GH.x,UH,UR\n0,10,-30,25,40,10,20,90,0\n0.1,10,-30,x25,40,10,20,90,0\n");
   const std::string out = file("out.sto", "previous results");

@@ -47,7 +47,7 @@ TEST(Cli, OutsideLimitsClampedOrRefused) {
 TEST(Cli, MalformedValue) {
   const CliRun r = run("pose --set UH=ninety");
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.output.find("not a finite number"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'ninety' is not a number"), std::string::npos) << r.output;
 }
 
 TEST(Cli, CheckModel) {
