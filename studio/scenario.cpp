@@ -7,6 +7,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include "sinew/error.hpp"
+#include "sinew/io/parse_number.hpp"
+#include "sinew/io/text_file.hpp"
+#include "sinew/model/yaml_reader.hpp"
 
 namespace sinew::studio {
 
@@ -15,18 +18,9 @@ constexpr double kDeg = 3.14159265358979323846 / 180;
 constexpr double kCm2 = 1e-4;   // m² per cm²
 constexpr double kKPa = 1e3;    // Pa per kPa
 
-struct Reader {
-  const std::string& file;
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& msg) const {
-    throw InputError(file, n.Mark().line + 1, field, msg);
-  }
-  double number(const YAML::Node& n, const std::string& field) const {
-    try {
-      return n.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(n, field, "expected a number");
-    }
-  }
+// The model loader's YAML checks (finite numbers, keys given once, file:line:field errors).
+struct Reader : YamlReader {
+  using YamlReader::YamlReader;
   int coordinate(const Document& doc, const YAML::Node& key, const std::string& field) const {
     const auto name = key.as<std::string>();
     const int i = doc.model.coordinate_index(name);
@@ -38,23 +32,20 @@ struct Reader {
 std::pair<std::string, double> split_assignment(const std::string& a, const std::string& field) {
   const auto eq = a.find('=');
   if (eq == std::string::npos) throw InputError("", 0, field, "expected NAME=VALUE, got '" + a + "'");
-  try {
-    return {a.substr(0, eq), std::stod(a.substr(eq + 1))};
-  } catch (const std::exception&) {
-    throw InputError("", 0, field, "expected a number after '=' in '" + a + "'");
-  }
+  std::string why;
+  const std::optional<double> value = parse_finite_number(a.substr(eq + 1), &why);
+  if (!value) throw InputError("", 0, field + " " + a, why + ": expected a finite number after '='");
+  return {a.substr(0, eq), *value};
 }
 }  // namespace
 
 void load_scenario_text(const std::string& text, const std::string& file, Document& doc, Camera* camera) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, e.mark.line + 1, "", e.msg);
-  }
-  const Reader r{file};
+  const Reader r(file);
+  const YAML::Node root = r.parse(text);
   if (!root.IsMap() || !root["sinew_scenario"]) throw InputError(file, 1, "sinew_scenario", "not a sinew scenario file");
+  r.allow_only(root, {"sinew_scenario", "posture", "torques", "hand_load", "criterion", "max_stress", "pcsa",
+                      "unconstrained", "show_lines", "show_obstacles", "hidden_lines", "hidden_obstacles", "show_frames",
+                      "show_thorax", "segment_weights", "view"}, "");
   const Model& m = doc.model;
   if (auto p = root["posture"]) {
     for (auto kv : p) {
@@ -70,12 +61,12 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
   if (auto t = root["torques"])
     for (auto kv : t) {
       const int i = r.coordinate(doc, kv.first, "torques");
-      doc.loads.torque[i] = r.number(kv.second, "torques." + m.coordinates[i].name);
+      doc.loads.torque[i] = r.number(kv.second, "torques." + m.coordinates[i].name, 1.0, limits::kTorque);
     }
   if (auto h = root["hand_load"]) {
     if (!h.IsSequence() || h.size() != 3) r.fail(h, "hand_load", "expected [x, y, z] in N");
     doc.loads.use_hand_load = true;
-    for (int k = 0; k < 3; ++k) doc.loads.hand_force[k] = r.number(h[k], "hand_load");
+    for (int k = 0; k < 3; ++k) doc.loads.hand_force[k] = r.number(h[k], "hand_load", 1.0, limits::kForce);
   }
   if (auto c = root["criterion"]) {
     const auto s = c.as<std::string>();
@@ -85,8 +76,7 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
     doc.settings.criterion = Criterion(k);
   }
   if (auto s = root["max_stress"]) {
-    const double v = r.number(s, "max_stress") * kKPa;
-    if (v <= 0) r.fail(s, "max_stress", "must be positive");
+    const double v = r.number(s, "max_stress", kKPa, limits::kMaxStress);
     for (auto& mu : doc.model.muscles) mu.max_stress = v;
   }
   if (auto p = root["pcsa"])
@@ -94,7 +84,7 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
       const auto name = kv.first.as<std::string>();
       auto it = std::find_if(doc.model.muscles.begin(), doc.model.muscles.end(), [&](auto& mu) { return mu.name == name; });
       if (it == doc.model.muscles.end()) r.fail(kv.first, "pcsa", "unknown muscle '" + name + "'");
-      it->pcsa = r.number(kv.second, "pcsa." + name) * kCm2;
+      it->pcsa = r.number(kv.second, "pcsa." + name, kCm2, limits::kPcsa);
     }
   if (auto u = root["unconstrained"])
     for (auto n : u) doc.settings.constrained[r.coordinate(doc, n, "unconstrained")] = false;
@@ -118,6 +108,7 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
   if (auto f = root["show_thorax"]) doc.settings.show_thorax = f.as<bool>();
   if (auto f = root["segment_weights"]) doc.settings.segment_weights = f.as<bool>();
   if (auto v = root["view"]; v && camera) {
+    r.allow_only(v, {"target", "distance", "yaw", "pitch"}, "view");
     if (auto t = v["target"])
       for (int k = 0; k < 3; ++k) camera->target[k] = r.number(t[k], "view.target");
     if (v["distance"]) camera->distance = r.number(v["distance"], "view.distance");
@@ -128,11 +119,7 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
 }
 
 void load_scenario(const std::string& path, Document& doc, Camera* camera) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path, 0, "file", "cannot open the scenario");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  load_scenario_text(ss.str(), path, doc, camera);
+  load_scenario_text(read_text_file(path, "--scenario", kLargestYamlFile), path, doc, camera);
 }
 
 std::string scenario_text(const Document& doc, const Camera* camera) {
@@ -205,6 +192,8 @@ void apply_coordinate_setting(const std::string& a, Document& doc) {
 
 void apply_torque_setting(const std::string& a, Document& doc) {
   const auto [name, torque] = split_assignment(a, "--torque");
+  if (const std::string problem = limits::check(torque, limits::kTorque); !problem.empty())
+    throw InputError("", 0, "--torque " + a, problem);
   const int i = doc.model.coordinate_index(name);
   if (i < 0) throw InputError("", 0, "--torque", "unknown coordinate '" + name + "'");
   doc.loads.torque[i] = torque;

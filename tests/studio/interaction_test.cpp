@@ -196,5 +196,32 @@ TEST(Scenario, ErrorsNameLineAndField) {
   EXPECT_THROW(apply_torque_setting("XX=3", d), InputError);
 }
 
+// Scenarios go through the same YAML checks as model and problem files: nothing is ignored.
+TEST(Scenario, NothingIsSilentlyIgnored) {
+  Document d = make_document(load_default_model());
+  auto refusal = [&](const std::string& text) -> std::string {
+    try {
+      load_scenario_text(text, "s.yaml", d, nullptr);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(refusal("sinew_scenario: 1\npostur: {UH: 40}\n").find("did you mean 'posture'"), std::string::npos);
+  EXPECT_NE(refusal("sinew_scenario: 1\nposture: {UH: 40, UH: 50}\n").find("key given twice"), std::string::npos);
+  EXPECT_NE(refusal("sinew_scenario: 1\nposture: {UH: .nan}\n").find("not finite"), std::string::npos);
+  EXPECT_NE(refusal("sinew_scenario: 1\ntorques: {UH: 1e300}\n").find("must be between"), std::string::npos);
+  EXPECT_NE(refusal("sinew_scenario: 1\n---\nposture: {UH: 40}\n").find("second document"), std::string::npos);
+  EXPECT_THROW(apply_coordinate_setting("UH=nan", d), InputError);
+  EXPECT_THROW(apply_torque_setting("UH=1e999", d), InputError);
+  // A byte-order mark changes nothing.
+  Document plain = make_document(load_default_model()), marked = make_document(load_default_model());
+  const std::string text = "sinew_scenario: 1\nposture: {GH.z: 30, UH: 80}\ntorques: {UH: 4}\n";
+  load_scenario_text(text, "plain.yaml", plain, nullptr);
+  load_scenario_text("\xEF\xBB\xBF" + text, "marked.yaml", marked, nullptr);
+  EXPECT_EQ(plain.posture, marked.posture);
+  EXPECT_EQ(plain.loads.torque, marked.loads.torque);
+}
+
 }  // namespace
 }  // namespace sinew::studio
