@@ -1,12 +1,11 @@
 #include "scenario.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "sinew/error.hpp"
+#include "sinew/io/atomic_file.hpp"
 #include "sinew/io/parse_number.hpp"
 #include "sinew/io/text_file.hpp"
 #include "sinew/model/yaml_reader.hpp"
@@ -171,9 +170,9 @@ std::string scenario_text(const Document& doc, const Camera* camera) {
 }
 
 void save_scenario(const std::string& path, const Document& doc, const Camera* camera) {
-  std::ofstream f(path);
-  if (!f) throw InputError(path, 0, "file", "cannot write the scenario");
-  f << scenario_text(doc, camera);
+  AtomicFile file(path);  // whole or not at all; a folder is named as one
+  file.write(scenario_text(doc, camera));
+  file.commit();
 }
 
 void apply_coordinate_setting(const std::string& a, Document& doc) {

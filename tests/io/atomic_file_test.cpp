@@ -61,6 +61,12 @@ TEST_P(AtomicFileTest, AppearsOnlyWhenCommitted) {
   EXPECT_EQ(entries(), 1u);
   EXPECT_EQ(fs::status(path).permissions() & fs::perms::owner_read, fs::perms::owner_read);
   EXPECT_THROW(AtomicFile((dir / "no/such/folder/out.sto").string(), GetParam()), InputError);
+  try {
+    AtomicFile folder(dir.string(), GetParam());
+    FAIL() << "a folder was taken for an output file";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
 }
 
 // A child process writes through an AtomicFile and reports through a pipe when it has; the

@@ -11,6 +11,7 @@
 #include <random>
 
 #include "sinew/error.hpp"
+#include "sinew/io/text_file.hpp"
 
 namespace sinew {
 
@@ -105,6 +106,7 @@ int remove_stale_partials(const std::string& path) {
 }
 
 AtomicFile::AtomicFile(const std::string& path, Scheme scheme) : path_(path) {
+  check_output_file(path, "");  // a folder, or a folder that is missing, named as such
   const PathParts parts = split(path);
   folder_ = parts.folder;
   prefix_ = partial_prefix(parts);

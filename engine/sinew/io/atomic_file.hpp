@@ -22,7 +22,7 @@ class AtomicFile {
     automatic,  // unnamed where supported, else named
     named,      // always a named hidden file (what file systems without O_TMPFILE get)
   };
-  // Throws InputError if the folder does not exist or is not writable.
+  // Throws InputError if `path` is a folder, or its folder does not exist or is not writable.
   explicit AtomicFile(const std::string& path, Scheme scheme = Scheme::automatic);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
