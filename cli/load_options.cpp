@@ -39,6 +39,13 @@ void LoadOptions::require_loads_for_criterion(const Model& model, bool loads_giv
   }
   if (given(no_weights_option) && hand_load.empty() && hand_moment.empty())
     throw InputError("", 0, "--no-weights", "leaves the segment weights out of a hand load, but no --hand-load is given");
+  if (!hand_load.empty()) require_hand(model, "--hand-load");
+  if (!hand_moment.empty()) require_hand(model, "--hand-moment");
+}
+
+void LoadOptions::require_hand(const Model& model, const std::string& option) {
+  if (model.hand_body < 0)
+    throw InputError("", 0, option, "the model " + model.source_file + " has no hand (hand: {body, point}) for the load to act on");
 }
 
 std::vector<int> LoadOptions::constrained_axes(const Model& model) const {

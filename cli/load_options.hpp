@@ -36,6 +36,8 @@ struct LoadOptions {
   // model without muscle lines.
   void require_loads_for_criterion(const Model& model, bool loads_given, const std::string& loads_option) const;
   std::vector<int> constrained_axes(const Model& model) const;
+  // Refuses a hand load (`option` names it) on a model without a hand, where it would act nowhere.
+  static void require_hand(const Model& model, const std::string& option);
   void set_cost(ActivationProblem& problem) const;
   // Requested torque per coordinate (N·m): the explicit --torque values plus, with a hand load,
   // the torques that hold the arm against its weight (unless --no-weights) and the load.

@@ -114,6 +114,7 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   o.criterion.set_cost(criterion);
   const Model model = load_model_or_default(global.model_file);
   o.criterion.require_loads_for_criterion(model, !o.torques.empty() || !o.hand_load.empty(), "--torques or --hand-load");
+  if (!o.hand_load.empty()) LoadOptions::require_hand(model, "--hand-load");
   const Motion motion = motion_from_table(model, read_table(o.motion, "--motion"),
                                           o.angles == "deg" ? AngleUnit::degrees : AngleUnit::radians);
   RunLoads loads;

@@ -211,6 +211,11 @@ TEST(CliInput, OptionsThatWouldChangeNothingAreRefused) {
       {"--model " + model_without("muscles") + " pose --hand-load 0,-10,0", "--torque or --hand-load", "no muscle lines"},
       {"--model " + model_without("scapulothoracic") + " pose --scapular-rotation 10", "--scapular-rotation",
        "no scapulothoracic contact"},
+      {"--model " + model_without("hand") + " pose --hand-load 0,-10,0", "--hand-load", "has no hand"},
+      {"--model " + model_without("hand") + " pose --hand-moment 0,0,1", "--hand-moment", "has no hand"},
+      {"--model " + model_without("hand") + " run --motion " + kExamples + "arm_raise.csv --hand-load " + kExamples +
+           "arm_raise_hand_load.csv --out " + (temp_dir() / "o.csv").string(),
+       "--hand-load", "has no hand"},
   };
   for (const Case& c : cases) {
     const CliRun r = run(c.args);
