@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "report.hpp"
+#include "sinew/error.hpp"
 #include "sinew/evaluate.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/model_checks.hpp"
@@ -19,6 +20,9 @@ void add_check_model_command(CLI::App& app, GlobalOptions& global) {
   CLI::App* cmd = app.add_subcommand("check-model", "Validate a model file (default: the built-in model)");
   cmd->add_option("file", *file, "Model file to check");
   cmd->callback([&global, file] {
+    if (!file->empty() && !global.model_file.empty() && *file != global.model_file)
+      throw InputError("", 0, "--model", "check-model is given two models, " + *file + " and " + global.model_file +
+                                             ": give one, as FILE or --model");
     const std::string path = file->empty() ? global.model_file : *file;
     const Model model = load_model_or_default(path);
     Data data = make_data(model);

@@ -30,6 +30,7 @@ namespace {
 
 struct RunOptions {
   std::string motion, torques, hand_load, out, angles = "deg";
+  const CLI::Option* angles_option = nullptr;
   LoadOptions criterion;  // --axes, --cost, --exponent: parsed and checked as in `sinew pose`
   bool moment_arms = false, lengths = false;
   int threads = 0;  // 0 = every core
@@ -115,8 +116,14 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   const Model model = load_model_or_default(global.model_file);
   o.criterion.require_loads_for_criterion(model, !o.torques.empty() || !o.hand_load.empty(), "--torques or --hand-load");
   if (!o.hand_load.empty()) LoadOptions::require_hand(model, "--hand-load");
-  const Motion motion = motion_from_table(model, read_table(o.motion, "--motion"),
-                                          o.angles == "deg" ? AngleUnit::degrees : AngleUnit::radians);
+  const Table motion_table = read_table(o.motion, "--motion");
+  // --angles is for tables that do not say; one that says otherwise would be overruled unseen.
+  if (given(o.angles_option) && motion_table.in_degrees && *motion_table.in_degrees != (o.angles == "deg"))
+    throw InputError(o.motion, 0, "--angles " + o.angles,
+                     std::string("the motion declares inDegrees=") + (*motion_table.in_degrees ? "yes" : "no") +
+                         ": leave --angles out, or correct the table's header");
+  const Motion motion =
+      motion_from_table(model, motion_table, o.angles == "deg" ? AngleUnit::degrees : AngleUnit::radians);
   RunLoads loads;
   loads.axes = o.criterion.constrained_axes(model);
   std::unique_ptr<TorqueSeries> torques;
@@ -209,7 +216,7 @@ void add_run_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_flag("--moment-arms", o->moment_arms, "Also write every line's moment arms, m");
   cmd->add_flag("--lengths", o->lengths, "Also write every line's length, m");
   add_whole_number(*cmd, "--threads", o->threads, "Threads (default 0: every core)", 0, kThreadsPerCore * cores());
-  cmd->add_option("--angles", o->angles, "Angle unit of motion tables that do not declare one (CSV): deg or rad")
+  o->angles_option = cmd->add_option("--angles", o->angles, "Angle unit of motion tables that do not declare one (CSV): deg or rad")
       ->capture_default_str();
   cmd->callback([&global, o] { run(global, *o); });
 }

@@ -212,6 +212,9 @@ TEST(CliInput, OptionsThatWouldChangeNothingAreRefused) {
       {"--model " + model_without("scapulothoracic") + " pose --scapular-rotation 10", "--scapular-rotation",
        "no scapulothoracic contact"},
       {"--model " + model_without("hand") + " pose --hand-load 0,-10,0", "--hand-load", "has no hand"},
+      {"run --motion " + kExamples + "arm_raise.mot --angles rad --out " + (temp_dir() / "o.csv").string(), "--angles rad",
+       "declares inDegrees=yes"},
+      {"check-model " + kExamples + "../models/default_arm.yaml --model /elsewhere.yaml", "--model", "two models"},
       {"--model " + model_without("hand") + " pose --hand-moment 0,0,1", "--hand-moment", "has no hand"},
       {"--model " + model_without("hand") + " run --motion " + kExamples + "arm_raise.csv --hand-load " + kExamples +
            "arm_raise_hand_load.csv --out " + (temp_dir() / "o.csv").string(),
