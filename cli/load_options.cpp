@@ -8,6 +8,7 @@
 #include "sinew/model/near_names.hpp"
 #include "sinew/optimisation/model_problem.hpp"
 #include "sinew/optimisation/problem_file.hpp"
+#include "sinew/optimisation/problem_limits.hpp"
 
 namespace sinew::cli {
 
@@ -65,6 +66,15 @@ void LoadOptions::set_cost(ActivationProblem& problem) const {
   }
   if (problem.cost == Cost::sum_power && !given(exponent_option))
     throw InputError("", 0, "--cost sum_power", "needs --exponent p (p >= 1)");
+}
+
+void LoadOptions::check_cost_magnitudes(const Model& model, const ActivationProblem& criterion) {
+  ActivationProblem p;
+  make_activation_problem(model, 1, p);  // F_max and PCSA of every line
+  p.cost = criterion.cost;
+  p.exponent = criterion.exponent;
+  const std::string problem = check_magnitudes(p);
+  if (!problem.empty()) throw InputError("", 0, "--exponent", problem + " (muscles are numbered as the model's lines)");
 }
 
 Eigen::VectorXd LoadOptions::requested_torques(const Model& model, const Data& data) const {

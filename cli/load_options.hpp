@@ -39,6 +39,9 @@ struct LoadOptions {
   // Refuses a hand load (`option` names it) on a model without a hand, where it would act nowhere.
   static void require_hand(const Model& model, const std::string& option);
   void set_cost(ActivationProblem& problem) const;
+  // Refuses a criterion whose derived weights overflow for this model's muscles
+  // (optimisation/problem_limits.hpp), e.g. the stress cost with --exponent 60.
+  static void check_cost_magnitudes(const Model& model, const ActivationProblem& criterion);
   // Requested torque per coordinate (N·m): the explicit --torque values plus, with a hand load,
   // the torques that hold the arm against its weight (unless --no-weights) and the load.
   Eigen::VectorXd requested_torques(const Model& model, const Data& data) const;

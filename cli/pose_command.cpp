@@ -54,6 +54,7 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
     }
     make_activation_problem(model, static_cast<int>(axes.size()), problem);
     options.loads.set_cost(problem);
+    LoadOptions::check_cost_magnitudes(model, problem);
     fill_activation_problem(model, data, axes, tau, problem);
     report.requested = problem.torques;
     report.solution = &solver.solve(problem);

@@ -115,6 +115,7 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   o.criterion.set_cost(criterion);
   const Model model = load_model_or_default(global.model_file);
   o.criterion.require_loads_for_criterion(model, !o.torques.empty() || !o.hand_load.empty(), "--torques or --hand-load");
+  LoadOptions::check_cost_magnitudes(model, criterion);
   if (!o.hand_load.empty()) LoadOptions::require_hand(model, "--hand-load");
   const Table motion_table = read_table(o.motion, "--motion");
   // --angles is for tables that do not say; one that says otherwise would be overruled unseen.
