@@ -121,9 +121,14 @@ TEST(YamlInput, EveryFormatRefusesTwiceGivenKeysAndSecondDocuments) {
     FAIL() << "a second document was ignored";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("second document"), std::string::npos) << e.what();
-    EXPECT_EQ(e.line(), 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1);
+    EXPECT_EQ(e.line(), 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n')));  // the '---'
   }
   EXPECT_NO_THROW(load_model_text(text + "---\n", "empty_second.yaml"));  // nothing to ignore
+  EXPECT_NO_THROW(load_model_text("---\n# leading marker and comments\n" + text + "...\n", "marked.yaml"));
+  for (const std::string rest : {"...\n---\nname: x\n", "...\nname: x\n", "--- {name: x}\n"})
+    EXPECT_THROW(load_model_text(text + rest, "second.yaml"), InputError) << rest;
+  // Markers are lines that begin with them; inside content they are text.
+  EXPECT_NO_THROW(load_model_text(text + "# --- not a marker\n", "comment.yaml"));
   std::string twice = text;
   twice.replace(twice.find("max_stress: 600"), 15, "max_stress: 600\nmax_stress: 300");
   try {
@@ -324,6 +329,28 @@ TEST(ModelInput, AFolderIsNamedAsOne) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sinew
+
+namespace sinew {
+namespace {
+
+// Inputs on which yaml-cpp's LoadAll never returned (found by fuzz_model and fuzz_problem,
+// kept in fuzz/seeds/): each must now end in a model or an InputError.
+TEST(YamlInput, InputsThatHungTheDocumentSplitEnd) {
+  for (const char* name : {"model/load_all_hang.yaml", "problem/load_all_hang.yaml"}) {
+    std::ifstream in(std::string(SINEW_SOURCE_DIR "/fuzz/seeds/") + name, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    ASSERT_FALSE(s.str().empty()) << name;
+    const YamlReader reader(name);
+    try {
+      reader.parse(s.str());
+    } catch (const InputError&) {
+    }
   }
 }
 

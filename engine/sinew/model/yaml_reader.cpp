@@ -1,5 +1,6 @@
 #include "sinew/model/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <unordered_map>
@@ -19,18 +20,52 @@ std::string child_field(const std::string& field, const std::string& key) {
 }
 }  // namespace
 
+namespace {
+// Where a second YAML document starts in `text`: the offset just after the first document's
+// end marker ('...' , or a '---' after the first document's content), or npos. Document
+// markers are lines that begin with '---' or '...' followed by a space, a tab or the line's
+// end (YAML 1.2 §9.1; they cannot occur inside any content). yaml-cpp's LoadAll, which would
+// find the documents itself, loops forever on some malformed input (found by fuzz_problem).
+size_t second_document(std::string_view text, int& line) {
+  bool content = false;
+  line = 1;
+  for (size_t at = 0; at < text.size(); ++line) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    const std::string_view l = text.substr(at, end - at);
+    const bool marker = (l.starts_with("---") || l.starts_with("...")) &&
+                        (l.size() == 3 || l[3] == ' ' || l[3] == '\t' || l[3] == '\r');
+    if (marker && (l[0] == '.' || content)) return l[0] == '.' ? end : at;
+    const size_t first = l.find_first_not_of(" \t\r");
+    if (!marker && first != std::string_view::npos && l[first] != '#' && !(first == 0 && l[0] == '%')) content = true;
+    at = end + 1;
+  }
+  return std::string_view::npos;
+}
+}  // namespace
+
 YAML::Node YamlReader::parse(const std::string& text, const std::string& what) const {
   const std::string_view body = without_byte_order_mark(text);
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
-    documents = body.size() == text.size() ? YAML::LoadAll(text) : YAML::LoadAll(std::string(body));
+    root = body.size() == text.size() ? YAML::Load(text) : YAML::Load(std::string(body));
   } catch (const YAML::Exception& e) {
     throw InputError(file_, e.mark.line + 1, "", "not valid " + what + ": " + e.msg);
   }
-  for (size_t d = 1; d < documents.size(); ++d)
-    if (!documents[d].IsNull())
-      fail(documents[d], "", "a second document (after '---'): the file must hold one, whose fields would be ignored");
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  int line = 0;  // of the second document's marker; the rest is parsed from that line on
+  const size_t second = second_document(body, line);
+  if (second == std::string_view::npos) {
+    refuse_duplicate_keys(root);
+    return root;
+  }
+  YAML::Node rest;
+  try {
+    rest = YAML::Load(std::string(body.substr(second)));
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_, line + e.mark.line, "", "not valid " + what + ": " + e.msg);
+  }
+  if (!rest.IsNull())
+    throw InputError(file_, line, "", "a second document (after '---' or '...'): the file must hold one, "
+                                      "whose fields would otherwise be ignored");
   refuse_duplicate_keys(root);
   return root;
 }
