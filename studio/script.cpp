@@ -1,9 +1,9 @@
 #include "script.hpp"
 
-#include <fstream>
 #include <sstream>
 
 #include "sinew/error.hpp"
+#include "sinew/io/text_file.hpp"
 
 namespace sinew::studio {
 
@@ -22,7 +22,7 @@ Button parse_button(const std::string& s, const std::string& file, int line) {
 std::vector<InputEvent> parse_script(const std::string& text, const std::string& file) {
   using T = InputEvent::Type;
   std::vector<InputEvent> events;
-  std::istringstream in(text);
+  std::istringstream in{std::string(without_byte_order_mark(text))};
   std::string raw;
   double x = 0, y = 0;  // the last absolute pointer position given
   for (int n = 1; std::getline(in, raw); ++n) {
@@ -75,11 +75,7 @@ std::vector<InputEvent> parse_script(const std::string& text, const std::string&
 }
 
 std::vector<InputEvent> load_script(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path, 0, "file", "cannot open the script");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return parse_script(ss.str(), path);
+  return parse_script(read_text_file(path, "--script"), path);
 }
 
 }  // namespace sinew::studio
