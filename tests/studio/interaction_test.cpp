@@ -159,6 +159,16 @@ TEST(Script, BadLinesNameTheLine) {
   EXPECT_THROW(parse_script("mouse move 1\n", "s.txt"), InputError);
 }
 
+TEST(Script, ByteOrderMarkChangesNothing) {
+  const std::string text = "key down w\nmouse move 10 20\nwheel 2\n";
+  const auto plain = parse_script(text, "s.txt"), marked = parse_script("\xEF\xBB\xBF" + text, "s.txt");
+  ASSERT_EQ(plain.size(), marked.size());
+  for (size_t i = 0; i < plain.size(); ++i) {
+    EXPECT_EQ(plain[i].type, marked[i].type);
+    EXPECT_EQ(plain[i].key, marked[i].key);
+  }
+}
+
 TEST(Scenario, RoundTripsPostureLoadsSettingsAndView) {
   Document a = make_document(load_default_model());
   const auto& m = a.model;
