@@ -1,6 +1,8 @@
 #pragma once
 // Torques and loads on the command line: `--torque GH.z=-15 --torque UH=8` (N·m),
-// `--hand-load 0,-50,0` (N, world frame), `--hand-moment`, `--no-weights`, `--axes`, `--cost`.
+// `--hand-load 0,-50,0` (N, world frame), `--hand-moment`, `--no-weights`, `--axes`, `--cost`,
+// `--exponent`. An option that would change nothing (a criterion without loads, an exponent of
+// a criterion that has none) is refused rather than ignored.
 #include <string>
 #include <vector>
 
@@ -20,17 +22,30 @@ struct LoadOptions {
   std::string axes;                  // "SC.x,SC.z,..." (default: the seed's)
   std::string cost = "sum_squares";
   double exponent = 0.0;             // p of sum_power, n of stress, when --exponent is given
-  const CLI::Option* exponent_option = nullptr;  // says whether it was (NaN is a value, refused)
+  const CLI::Option* axes_option = nullptr;
+  const CLI::Option* cost_option = nullptr;
+  const CLI::Option* exponent_option = nullptr;
+  const CLI::Option* no_weights_option = nullptr;
 
   void add_to(CLI::App& command);
+  void add_axes_to(CLI::App& command);  // --axes alone (part of add_to)
   void add_cost_to(CLI::App& command);  // --cost and --exponent alone (part of add_to)
   bool requested() const { return !torques.empty() || !hand_load.empty() || !hand_moment.empty(); }
+  // Refuses criterion options when nothing is to be solved (`loads_given` says whether
+  // torques or loads were asked for; `loads_option` names how they are asked), and loads on a
+  // model without muscle lines.
+  void require_loads_for_criterion(const Model& model, bool loads_given, const std::string& loads_option) const;
   std::vector<int> constrained_axes(const Model& model) const;
+  // Refuses a hand load (`option` names it) on a model without a hand, where it would act nowhere.
+  static void require_hand(const Model& model, const std::string& option);
   void set_cost(ActivationProblem& problem) const;
   // The hand load of --hand-load and --hand-moment (zero when neither is given).
   HandLoad hand() const;
   // Whether the segment weights are part of the loads: with a hand load, unless --no-weights.
   bool weights() const { return (!hand_load.empty() || !hand_moment.empty()) && !no_weights; }
+  // Refuses a criterion whose derived weights overflow for this model's muscles
+  // (optimisation/problem_limits.hpp), e.g. the stress cost with --exponent 60.
+  static void check_cost_magnitudes(const Model& model, const ActivationProblem& criterion);
   // Requested torque per coordinate (N·m): the explicit --torque values plus, with a hand load,
   // the torques that hold the arm against its weight (unless --no-weights) and the load.
   Eigen::VectorXd requested_torques(const Model& model, const Data& data) const;

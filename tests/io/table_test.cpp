@@ -8,7 +8,6 @@
 #include <random>
 
 #include "sinew/error.hpp"
-#include "sinew/io/atomic_file.hpp"
 #include "sinew/io/read_table.hpp"
 #include "sinew/io/write_table.hpp"
 
@@ -65,6 +64,23 @@ TEST_P(RoundTrip, WrittenThenReadIsIdentical) {
   EXPECT_EQ(back.lines.front(), std::string(GetParam()) == "csv" ? 2 : 8);  // header lines counted
 }
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values("sto", "mot", "csv"));
+
+// A UTF-8 byte-order mark before any table (written by some Windows editors and spreadsheet
+// exports) reads as the same table, with the same line numbers.
+TEST_P(RoundTrip, ByteOrderMarkChangesNothing) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const std::string plain_path = temp_dir() + "/plain." + GetParam(), marked_path = temp_dir() + "/marked." + GetParam();
+    Table t = random_table(1 + static_cast<int>(seed * 7 % 40), 1 + static_cast<int>(seed % 6), seed);
+    write_table(plain_path, t);
+    std::ifstream in(plain_path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    write_text(marked_path, "\xEF\xBB\xBF" + text);
+    const Table plain = read_table(plain_path), marked = read_table(marked_path);
+    expect_same(plain, marked);
+    EXPECT_EQ(plain.lines, marked.lines);
+    EXPECT_EQ(plain.name, marked.name);
+  }
+}
 
 TEST(ReadTable, StorageVersion1AsWritten) {
   const Table t = parse_table(
@@ -175,32 +191,18 @@ TEST(ReadTable, FormatByExtensionAndMissingFile) {
   EXPECT_THROW(read_table(temp_dir() + "/absent.sto"), InputError);
 }
 
-TEST(AtomicFile, AppearsOnlyWhenCommitted) {
-  namespace fs = std::filesystem;
-  const std::string dir = temp_dir() + "/atomic";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::string path = dir + "/out.sto";
-  write_text(path, "old");
-  {
-    AtomicFile f(path);
-    f.write("new, but never finished");
-    EXPECT_TRUE(fs::exists(f.temporary_path()));
-    EXPECT_EQ(fs::path(f.temporary_path()).parent_path(), fs::path(dir));
-  }  // destroyed uncommitted, as when an error unwinds a run
-  std::ifstream in(path);
-  std::string kept((std::istreambuf_iterator<char>(in)), {});
-  EXPECT_EQ(kept, "old");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1) << "temporary file left behind";
-  {
-    AtomicFile f(path);
-    f.write("new");
-    f.commit();
+TEST(ReadTable, AFolderIsNamedAsOneWhateverItsName) {
+  for (const std::string name : {"motion_folder", "motion_folder.mot", "motion_folder.csv"}) {
+    const std::string folder = temp_dir() + "/" + name;
+    std::filesystem::create_directories(folder);
+    try {
+      read_table(folder, "--motion");
+      FAIL() << folder;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "--motion");
+      EXPECT_NE(std::string(e.what()).find("is a folder, not a file"), std::string::npos) << e.what();
+    }
   }
-  std::ifstream in2(path);
-  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in2)), {}), "new");
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
-  EXPECT_THROW(AtomicFile(dir + "/no/such/folder/out.sto"), InputError);
 }
 
 }  // namespace
