@@ -53,9 +53,11 @@ inline constexpr Bounds kRhythmRatio{-10.0, 10.0, "rad/rad"};
 inline constexpr Bounds kTorque{-1e6, 1e6, "N·m"};
 // Hand forces, N.
 inline constexpr Bounds kForce{-1e7, 1e7, "N"};
-// Torque per unit activation of one muscle about one axis, N·m: the largest F_max times
-// kLargestLength.
-inline constexpr Bounds kTorquePerActivation{-1e7, 1e7, "N·m"};
+// Torque per unit activation of one muscle about one axis, N·m. A model gives at most the
+// largest F_max times kLargestLength (1e7); a problem file may hold more, and the solvers
+// equilibrate its rows and columns, tested to 1e15 (tests/optimisation/cli_test.cpp), where
+// squares (1e30) are still far from overflow.
+inline constexpr Bounds kTorquePerActivation{-1e15, 1e15, "N·m"};
 // Cost weights: their ratio (up to 1e12) is what matters; beyond it the solver's scaling fails.
 inline constexpr Bounds kWeight{1e-6, 1e6, ""};
 // Exponent p of Σ a^p and n of the stress cost: beyond 100, a^p of small activations
