@@ -421,6 +421,115 @@ TEST(MomentArms, LengthsHaveNoJumps) {
   EXPECT_GT(checked, 1000);
 }
 
+// Why a path's length left the integral of its moment arm over one step (see LengthsHaveNoJumps).
+enum class JumpCause { humerus_in_trunk, endpoint_inside, beyond_ends, contacts_changed, none, count };
+const char* to_string(JumpCause c) {
+  switch (c) {
+    case JumpCause::humerus_in_trunk: return "humerus inside the thorax";
+    case JumpCause::endpoint_inside: return "an end point inside an obstacle";
+    case JumpCause::beyond_ends: return "a contact past a cylinder's end";
+    case JumpCause::contacts_changed: return "the touched obstacles changed";
+    default: return "none of these";
+  }
+}
+JumpCause jump_cause(const LineState& before, const LineState& after) {
+  for (const LineState* s : {&before, &after}) {
+    if (s->status == LineStatus::endpoint_inside) return JumpCause::endpoint_inside;
+    for (const ObstacleWrap& ow : s->obstacles)
+      if (ow.result.status == WrapStatus::endpoint_inside) return JumpCause::endpoint_inside;
+  }
+  if (before.status == LineStatus::beyond_ends || after.status == LineStatus::beyond_ends) return JumpCause::beyond_ends;
+  if (!same_contacts(before, after)) return JumpCause::contacts_changed;
+  return JumpCause::none;
+}
+
+TEST(MomentArms, JumpCensusOverTheWholeRange) {
+  // LengthsHaveNoJumps without its posture filter: every posture the limits allow, humerus in
+  // the trunk or not, every line, 1 deg steps of each user coordinate. Each jump is counted by
+  // its cause; the table is the record of what remains (docs/muscles.md, "Continuity").
+  constexpr double kJump = 1e-3;  // m, as LengthsHaveNoJumps
+  constexpr double kStepDeg = 1.0;
+  constexpr int kSteps = 20;
+#ifdef __SANITIZE_ADDRESS__
+  constexpr int kCensusPostures = 40;
+#else
+  constexpr int kCensusPostures = 700;  // x 8 user coordinates x 20 steps: over 10^5 steps
+#endif
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  std::mt19937 rng(47);
+  long steps = 0;
+  std::vector<long> jumps(static_cast<int>(JumpCause::count), 0);
+  std::vector<std::vector<int>> by_line(model.lines.size(), std::vector<int>(static_cast<int>(JumpCause::count), 0));
+  std::vector<std::string> examples(static_cast<int>(JumpCause::count));
+  int sampled = 0;
+  for (int k = 0; sampled < kCensusPostures && k < 4 * kCensusPostures; ++k) {
+    if (!random_posture(model, data, rng)) continue;
+    ++sampled;
+    const Eigen::VectorXd start = data.q;
+    for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
+      const Coordinate& co = model.coordinates[c];
+      if (co.driver != CoordinateDriver::user) continue;
+      data.q = start;
+      const double dir = data.q[c] + kSteps * kStepDeg * kDeg <= co.upper ? 1.0 : -1.0;
+      Eigen::VectorXd l0 = lengths_at(model, data);
+      compute_moment_arms(model, data);
+      Eigen::VectorXd r0 = data.moment_arms.row(c).transpose();
+      std::vector<LineState> s0 = data.lines;
+      bool in_trunk0 = !humerus_clear_of_thorax(model, data);
+      for (int step = 0; step < kSteps; ++step) {
+        data.q[c] += dir * kStepDeg * kDeg;
+        const Eigen::VectorXd l1 = lengths_at(model, data);
+        compute_moment_arms(model, data);
+        const Eigen::VectorXd r1 = data.moment_arms.row(c).transpose();
+        const bool in_trunk1 = !humerus_clear_of_thorax(model, data);
+        ++steps;
+        for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
+          const double predicted = -0.5 * (r0[l] + r1[l]) * dir * kStepDeg * kDeg;
+          const double off = l1[l] - l0[l] - predicted;
+          if (std::abs(off) < kJump) continue;
+          const JumpCause cause = in_trunk0 || in_trunk1 ? JumpCause::humerus_in_trunk : jump_cause(s0[l], data.lines[l]);
+          ++jumps[static_cast<int>(cause)];
+          ++by_line[l][static_cast<int>(cause)];
+          if (examples[static_cast<int>(cause)].empty()) {
+            std::string at;
+            for (int j = 0; j < static_cast<int>(model.coordinates.size()); ++j)
+              if (model.coordinates[j].driver == CoordinateDriver::user)
+                at += " " + model.coordinates[j].name + "=" + std::to_string(data.q[j] / kDeg);
+            examples[static_cast<int>(cause)] = model.lines[l].name + " by " + std::to_string(off * 1e3) + " mm stepping " +
+                                                co.name + " to" + at;
+          }
+        }
+        l0 = l1;
+        r0 = r1;
+        s0 = data.lines;
+        in_trunk0 = in_trunk1;
+      }
+    }
+  }
+  std::printf("jump census: %ld coordinate steps x %zu lines at %d postures\n", steps, model.lines.size(), sampled);
+  for (int j = 0; j < static_cast<int>(JumpCause::count); ++j)
+    std::printf("  %-36s %6ld  e.g. %s\n", to_string(static_cast<JumpCause>(j)), jumps[j], examples[j].c_str());
+  for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
+    int total = 0;
+    for (int v : by_line[l]) total += v;
+    if (total == 0) continue;
+    std::printf("  %-36s", model.lines[l].name.c_str());
+    for (int v : by_line[l]) std::printf(" %5d", v);
+    std::printf("\n");
+  }
+  EXPECT_GE(steps, kCensusPostures * 8L * kSteps);
+  // With the humerus clear of the trunk, the only jumps left are a finite cylinder's ends
+  // (docs/wrapping.md, End rule). Measured at 700 postures: 41 cylinder-end jumps and 165 with
+  // the humerus in the trunk, which the GH box limits allow; the bounds are twice those rates.
+  const double line_steps = static_cast<double>(steps) * model.lines.size();
+  EXPECT_EQ(jumps[static_cast<int>(JumpCause::endpoint_inside)], 0);
+  EXPECT_EQ(jumps[static_cast<int>(JumpCause::contacts_changed)], 0);
+  EXPECT_EQ(jumps[static_cast<int>(JumpCause::none)], 0);
+  EXPECT_LE(jumps[static_cast<int>(JumpCause::beyond_ends)], 2.0 * 41 / (112000.0 * 35) * line_steps + 2);
+  EXPECT_LE(jumps[static_cast<int>(JumpCause::humerus_in_trunk)], 2.0 * 165 / (112000.0 * 35) * line_steps + 2);
+}
+
 TEST(MomentArms, ForearmMomentArmsAreContinuous) {
   // A wrap that flips side shows as a jump of several mm between neighbouring postures
   // (docs/muscles.md); a smooth path changes by r·θ'' ≲ 0.3 mm per degree here.
