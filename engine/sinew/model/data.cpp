@@ -17,6 +17,8 @@ Data make_data(const Model& model) {
   d.lines = make_line_states(model);
   d.moment_arms = Eigen::MatrixXd::Zero(nq, nl);
   d.max_torques = Eigen::MatrixXd::Zero(nq, nl);
+  d.subtree_force.assign(model.bodies.size(), Vec3::Zero());
+  d.subtree_moment.assign(model.bodies.size(), Vec3::Zero());
   return d;
 }
 

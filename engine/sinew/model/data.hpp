@@ -46,6 +46,11 @@ struct Data {
 
   Eigen::MatrixXd moment_arms;              // [n_coordinates x n_lines] m (= -dL/dq)
   Eigen::MatrixXd max_torques;              // [n_coordinates x n_lines] N·m (F_max * moment arm)
+
+  // Workspace of compute_moment_arms: one line's unit-tension pull on each body and on the
+  // bodies it carries, as a force and its moment about the world origin.
+  std::vector<Vec3> subtree_force;          // [n_bodies] N per N of tension, world
+  std::vector<Vec3> subtree_moment;         // [n_bodies] N·m per N of tension, world origin
 };
 
 Data make_data(const Model& model);

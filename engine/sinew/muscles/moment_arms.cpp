@@ -1,5 +1,6 @@
 #include "sinew/muscles/moment_arms.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/LU>
@@ -17,23 +18,39 @@ bool is_distal(const Model& model, int joint, int body) {
 }
 
 void compute_moment_arms(const Model& model, Data& data) {
+  // SPEC §3: the moment arm about q_c is the power of a unit tension on the bodies distal to
+  // c's joint per unit rate of q_c, r = Σ_k f_k · (ω_c × p_k + v_c) over the contacts k on
+  // those bodies (its moment about the axis for a rotation). With F = Σ f_k and M = Σ p_k × f_k
+  // this is r = ω_c · M + v_c · F: one line's pulls are summed per body, then up the tree into
+  // each body's subtree (bodies are parent-first), so a line costs O(contacts + bodies +
+  // coordinates), not a tree walk per contact and coordinate.
   const int nq = static_cast<int>(model.coordinates.size());
   const int nl = static_cast<int>(model.lines.size());
+  const int nb = static_cast<int>(model.bodies.size());
+  std::vector<Vec3>& force = data.subtree_force;
+  std::vector<Vec3>& moment = data.subtree_moment;
   for (int l = 0; l < nl; ++l) {
-    const double f_max = model.max_force(l);  // seed eq. 6.3
-    for (int c = 0; c < nq; ++c) {
-      const int joint = model.coordinates[c].joint;
-      const Twist& motion = data.coordinate_motion[c];
-      double r = 0.0;
-      // SPEC §3: the power of a unit tension on all bodies distal to the joint per unit rate of
-      // q_c (its moment about the axis for a rotation).
-      for (const LineContact& k : data.lines[l].contacts) {
-        if (is_distal(model, joint, k.body)) r += k.force.dot(motion.velocity_at(k.point));
-        if (k.moving_coordinate == c) r += k.force.dot(k.moving_velocity);  // OpenSim's MovingPathPoint
-      }
-      data.moment_arms(c, l) = r;
-      data.max_torques(c, l) = f_max * r;  // SPEC §3: F_max × moment arm
+    std::fill(force.begin(), force.end(), Vec3::Zero());
+    std::fill(moment.begin(), moment.end(), Vec3::Zero());
+    for (const LineContact& k : data.lines[l].contacts) {
+      if (k.body < 0) continue;
+      force[k.body] += k.force;
+      moment[k.body] += k.point.cross(k.force);
     }
+    for (int b = nb - 1; b > 0; --b) {
+      const int parent = model.bodies[b].parent;
+      if (parent < 0) continue;
+      force[parent] += force[b];
+      moment[parent] += moment[b];
+    }
+    for (int c = 0; c < nq; ++c) {
+      const int child = model.joints[model.coordinates[c].joint].child;
+      const Twist& motion = data.coordinate_motion[c];
+      data.moment_arms(c, l) = motion.angular.dot(moment[child]) + motion.linear.dot(force[child]);
+    }
+    for (const LineContact& k : data.lines[l].contacts)  // OpenSim's MovingPathPoint: its own motion
+      if (k.moving_coordinate >= 0) data.moment_arms(k.moving_coordinate, l) += k.force.dot(k.moving_velocity);
+    data.max_torques.col(l) = model.max_force(l) * data.moment_arms.col(l);  // SPEC §3, seed eq. 6.3
   }
 }
 

@@ -8,6 +8,11 @@ namespace sinew {
 
 namespace {
 
+// √(a² + b²) without std::hypot's overflow guard, which costs several times the square root:
+// kernel inputs are obstacle-frame coordinates bounded by the model limits (±10 m,
+// input_limits.hpp), far from where a² could overflow or underflow to lose b.
+double norm2(double a, double b) { return std::sqrt(a * a + b * b); }
+
 WrapResult straight_result(const Vec3& o, const Vec3& i, WrapStatus status) {
   WrapResult w;
   w.status = status;
@@ -83,7 +88,7 @@ WrapResult wrap_sphere(const Vec3& o, const Vec3& i, double r) {
 
 WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, const Vec3& side) {
   const double half = 0.5 * length;
-  const double ro = std::hypot(o.x(), o.y()), ri = std::hypot(i.x(), i.y());
+  const double ro = norm2(o.x(), o.y()), ri = norm2(i.x(), i.y());
   const bool o_inside = ro < r && std::abs(o.z()) < half;
   const bool i_inside = ri < r && std::abs(i.z()) < half;
   if (o_inside || i_inside) return straight_result(o, i, WrapStatus::endpoint_inside);
@@ -103,7 +108,7 @@ WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, 
   double sense = natural;
   bool degenerate = false;
   if (has_side) {
-    if (std::abs(side_cross) <= kCollinearTolerance * std::hypot(dx, dy)) degenerate = true;
+    if (std::abs(side_cross) <= kCollinearTolerance * norm2(dx, dy)) degenerate = true;
     else sense = side_cross > 0.0 ? 1.0 : -1.0;
   } else if (std::abs(cross) <= kCollinearTolerance * ro * ri && dot < 0.0) {
     degenerate = true;  // through the axis: both ways are equally short; +z sense chosen
@@ -132,8 +137,8 @@ WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, 
   w.entry = Vec3((r / ro) * (r * eox - sense * lo * eoy), (r / ro) * (r * eoy + sense * lo * eox), zo);
   w.exit = Vec3((r / ri) * (r * eix + sense * li * eiy), (r / ri) * (r * eiy - sense * li * eix), zi);
   w.arc_angle = phi;
-  w.surface_length = std::hypot(r * phi, zi - zo);  // helix: straight when unrolled
-  w.length = std::hypot(s_len, h);
+  w.surface_length = norm2(r * phi, zi - zo);  // helix: straight when unrolled
+  w.length = norm2(s_len, h);
   return w;
 }
 
