@@ -9,7 +9,8 @@ foreach(src ${SINEW_BENCH_SOURCES})
   endif()
   add_executable(bench_${stage} "${src}")
   target_link_libraries(bench_${stage} PRIVATE sinew_engine benchmark::benchmark benchmark::benchmark_main)
-  target_compile_definitions(bench_${stage} PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(bench_${stage} PRIVATE SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 endforeach()
 if(TARGET sinew_mujoco_peer)
   # Its own main: it takes --model and --myoarm before Google Benchmark's flags.

@@ -1,7 +1,11 @@
 // The whole model per posture (SPEC §7 target ≤ 15 µs): kinematics, scapula solve, every line
 // wrapped, every moment arm and maximum torque. Postures change every iteration (a slow elbow
 // and shoulder motion), so warm starts see realistic, not identical, inputs.
+// BM_WholeModel_OpenSim does the same for the reference .osim models (couplings included),
+// each user coordinate on its own slow sinusoid across its range; skipped where absent.
 #include <cmath>
+#include <exception>
+#include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
@@ -39,5 +43,41 @@ void BM_WholeModel(benchmark::State& state) {
   state.counters["lines"] = static_cast<double>(model.lines.size());
 }
 BENCHMARK(BM_WholeModel);
+
+const char* const kOpenSimModels[] = {"arm26/arm26.osim", "mobl_arms/MOBL_ARMS_41.osim", "das3/das3_original.osim",
+                                      "das4/das4_v4.osim"};
+
+void BM_WholeModel_OpenSim(benchmark::State& state) {
+  const std::string path = std::string(SINEW_SHARED_DIR) + "/reference/" + kOpenSimModels[state.range(0)];
+  sinew::Model model;
+  try {
+    model = sinew::load_model(path);
+  } catch (const std::exception& e) {
+    state.SkipWithError(("cannot load " + path + ": " + e.what()).c_str());
+    return;
+  }
+  sinew::Data data = sinew::make_data(model);
+  constexpr int kFrames = 1000;
+  std::vector<Eigen::VectorXd> motion(kFrames, data.q);
+  for (int k = 0; k < kFrames; ++k)
+    for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
+      const sinew::Coordinate& co = model.coordinates[c];
+      if (co.driver != sinew::CoordinateDriver::user || !(co.upper > co.lower)) continue;
+      // One period over the motion, phase by coordinate, between 10 % and 90 % of the range.
+      const double s = std::sin(2.0 * M_PI * k / kFrames + 0.7 * c);
+      motion[k][c] = co.lower + (0.5 + 0.4 * s) * (co.upper - co.lower);
+    }
+  int k = 0;
+  for (auto _ : state) {
+    data.q = motion[k];
+    sinew::evaluate(model, data);
+    benchmark::DoNotOptimize(data.max_torques.data());
+    k = (k + 1) % kFrames;
+  }
+  state.SetLabel(kOpenSimModels[state.range(0)]);
+  state.counters["coordinates"] = static_cast<double>(model.coordinates.size());
+  state.counters["lines"] = static_cast<double>(model.lines.size());
+}
+BENCHMARK(BM_WholeModel_OpenSim)->DenseRange(0, 3);
 
 }  // namespace
