@@ -19,6 +19,7 @@ Data make_data(const Model& model) {
   d.max_torques = Eigen::MatrixXd::Zero(nq, nl);
   d.subtree_force.assign(model.bodies.size(), Vec3::Zero());
   d.subtree_moment.assign(model.bodies.size(), Vec3::Zero());
+  d.subtree_contacts.assign(model.bodies.size(), 0);
   return d;
 }
 

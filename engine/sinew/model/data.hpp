@@ -51,6 +51,7 @@ struct Data {
   // bodies it carries, as a force and its moment about the world origin.
   std::vector<Vec3> subtree_force;          // [n_bodies] N per N of tension, world
   std::vector<Vec3> subtree_moment;         // [n_bodies] N·m per N of tension, world origin
+  std::vector<int> subtree_contacts;        // [n_bodies] how many of the line's contacts
 };
 
 Data make_data(const Model& model);

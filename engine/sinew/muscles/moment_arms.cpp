@@ -29,26 +29,36 @@ void compute_moment_arms(const Model& model, Data& data) {
   const int nb = static_cast<int>(model.bodies.size());
   std::vector<Vec3>& force = data.subtree_force;
   std::vector<Vec3>& moment = data.subtree_moment;
+  std::vector<int>& count = data.subtree_contacts;
   for (int l = 0; l < nl; ++l) {
+    const LineState& line = data.lines[l];
     std::fill(force.begin(), force.end(), Vec3::Zero());
     std::fill(moment.begin(), moment.end(), Vec3::Zero());
-    for (const LineContact& k : data.lines[l].contacts) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const LineContact& k : line.contacts) {
       if (k.body < 0) continue;
       force[k.body] += k.force;
       moment[k.body] += k.point.cross(k.force);
+      ++count[k.body];
     }
     for (int b = nb - 1; b > 0; --b) {
       const int parent = model.bodies[b].parent;
       if (parent < 0) continue;
       force[parent] += force[b];
       moment[parent] += moment[b];
+      count[parent] += count[b];
     }
+    const int contacts = static_cast<int>(line.contacts.size());
     for (int c = 0; c < nq; ++c) {
       const int child = model.joints[model.coordinates[c].joint].child;
       const Twist& motion = data.coordinate_motion[c];
-      data.moment_arms(c, l) = motion.angular.dot(moment[child]) + motion.linear.dot(force[child]);
+      // A line wholly distal to the joint does not cross it: its pulls are internal to the
+      // distal bodies and their power is zero exactly, not the rounding of a sum that cancels
+      // (which a solver would read as a 1e-17 m moment arm).
+      data.moment_arms(c, l) =
+          count[child] == contacts ? 0.0 : motion.angular.dot(moment[child]) + motion.linear.dot(force[child]);
     }
-    for (const LineContact& k : data.lines[l].contacts)  // OpenSim's MovingPathPoint: its own motion
+    for (const LineContact& k : line.contacts)  // OpenSim's MovingPathPoint: its own motion
       if (k.moving_coordinate >= 0) data.moment_arms(k.moving_coordinate, l) += k.force.dot(k.moving_velocity);
     data.max_torques.col(l) = model.max_force(l) * data.moment_arms.col(l);  // SPEC §3, seed eq. 6.3
   }
