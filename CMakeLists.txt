@@ -12,6 +12,7 @@ endif()
 option(SINEW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SINEW_BUILD_STUDIO "Build the interactive app (needs GLFW, OpenGL, Dear ImGui)" ON)
 option(SINEW_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SINEW_BUILD_PEER "Build the MuJoCo comparison (bench_mujoco_peer, test_peer) where MuJoCo is found" ON)
 option(SINEW_BUILD_FUZZERS "Build the libFuzzer harnesses (clang++; instruments everything with ASan+UBSan)" OFF)
 
 if(SINEW_SANITIZE)
@@ -48,7 +49,9 @@ add_subdirectory(cli)
 # which fails CMake's generate step where that package is absent.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
 find_library(MUJOCO_LIBRARY mujoco)
-if(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
+if(NOT SINEW_BUILD_PEER)
+  message(STATUS "MuJoCo comparison not built (SINEW_BUILD_PEER=OFF)")
+elseif(MUJOCO_INCLUDE_DIR AND MUJOCO_LIBRARY)
   add_library(mujoco::mujoco UNKNOWN IMPORTED)
   set_target_properties(mujoco::mujoco PROPERTIES IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
                         INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")

@@ -6,13 +6,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 if [ "${1:-}" = "--sanitize" ]; then
-  # The app and benchmarks add nothing to what the sanitizers check in the engine.
+  # The app and benchmarks add nothing to what the sanitizers check in the engine, and the
+  # MuJoCo comparison times a library that is not built with them (the engine code it reaches
+  # is covered by the wrapping tests). -O1 -g1: instrumented -O2 -g compiles twice as slowly
+  # (claims_test.cpp: 86 s against 42 s) and the stack traces keep their file:line.
   bash scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINEW_SANITIZE=ON \
-    -DSINEW_BUILD_BENCHMARKS=OFF -DSINEW_BUILD_STUDIO=OFF
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DSINEW_BUILD_BENCHMARKS=OFF -DSINEW_BUILD_STUDIO=OFF -DSINEW_BUILD_PEER=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
-  # The peer tests time and load MuJoCo's library, which is not built with the sanitizers; the
-  # engine code they reach is covered by the wrapping tests.
-  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE 'studio|peer'
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE studio
 else
   bash scripts/build.sh build
   ctest --test-dir build --output-on-failure -j"$(nproc)"
