@@ -45,6 +45,18 @@ inline constexpr Bounds kMuscleForce{0.0, 1e6, "N"};
 // Coordinate ranges and defaults, and the rhythm's offset, rad: a full turn either way.
 inline constexpr double kTurn = 2.0 * 3.14159265358979323846;
 inline constexpr Bounds kAngle{-kTurn, kTurn, "rad"};
+// Optimal fibre and tendon slack lengths of a muscle, m (0: not given).
+inline constexpr Bounds kMuscleLength{0.0, kLargestLength, "m"};
+// Pennation angle at optimal fibre length, rad: from 0 to just under 90°.
+inline constexpr Bounds kPennation{0.0, 1.57, "rad"};
+// Every number of a function (knots, coefficients, values, scale), in SI: beyond 1e6 a joint
+// axis or a path point would leave any arm, and the spline's products stay far from overflow.
+inline constexpr Bounds kFunctionValue{-1e6, 1e6, ""};
+// The ends of a coordinate's range (and of a conditional path point's), rad or m. OpenSim models
+// mark a coordinate without limits by a range such as ±99999.9 (DAS4) or a little beyond ±2π
+// (MoBL-ARMS' r_x): accepted, so that an imported model converts. Defaults stay within kAngle
+// (rotational) or kPosition (translational).
+inline constexpr Bounds kCoordinateRange{-1e6, 1e6, "rad or m"};
 // Scapular rhythm ratio, rad of AC.z per rad of GH elevation (published rhythms are near 0.5).
 inline constexpr Bounds kRhythmRatio{-10.0, 10.0, "rad/rad"};
 

@@ -1,7 +1,10 @@
 // Model file loader: YAML text -> validated Model in SI units (docs/model_file.md).
 #include "sinew/model/load_model.hpp"
 
+#include <cmath>
+#include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "sinew/input_limits.hpp"
 #include "sinew/io/text_file.hpp"
@@ -9,6 +12,7 @@
 #include "sinew/model/near_names.hpp"
 #include "sinew/model/osim_import.hpp"
 #include "sinew/model/yaml_reader.hpp"
+#include "sinew/wrapping/wrap_path.hpp"
 
 namespace sinew {
 
@@ -21,6 +25,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kGlenoidMinimumDepth = 1e-4;
 // A direction whose part perpendicular to another is shorter than this (relative) is parallel to it.
 constexpr double kParallelTolerance = 1e-9;
+// A direction whose length is within this of 1 is a unit vector written to full precision.
+constexpr double kUnitRounding = 4 * std::numeric_limits<double>::epsilon();
 
 struct Units {
   double length = 1.0, angle = 1.0, area = 1.0, stress = 1.0, mass = 1.0;  // file unit -> SI
@@ -57,8 +63,8 @@ class Loader {
 
   Model load() {
     r_.expect_map(root_, "");
-    r_.allow_only(root_, {"sinew_model", "name", "units", "gravity", "max_stress", "bodies", "joints",
-                          "scapulothoracic", "glenoid", "hand", "obstacles", "muscles"}, "");
+    r_.allow_only(root_, {"sinew_model", "name", "units", "gravity", "max_stress", "functions", "bodies", "joints",
+                          "scapulothoracic", "glenoid", "hand", "obstacles", "muscles", "import_notes"}, "");
     const double version = r_.number(r_.require(root_, "sinew_model", ""), "sinew_model");
     if (version != 1.0) r_.fail(root_["sinew_model"], "sinew_model", "unsupported format version (this sinew reads 1)");
     m_.name = r_.text(r_.require(root_, "name", ""), "name");
@@ -66,13 +72,16 @@ class Loader {
     u_ = read_units(r_, root_);
     if (root_["gravity"]) m_.gravity = r_.vec3(root_["gravity"], "gravity", 1.0, limits::kGravity);
     if (root_["max_stress"]) m_.default_max_stress = r_.number(root_["max_stress"], "max_stress", u_.stress, limits::kMaxStress);
+    if (root_["functions"]) read_functions();
     read_bodies();
     read_joints();
+    resolve_couplers();
     if (root_["scapulothoracic"]) read_scapulothoracic();
     if (root_["glenoid"]) read_glenoid();
     read_hand();
     if (root_["obstacles"]) read_obstacles();
     if (root_["muscles"]) read_muscles();
+    if (root_["import_notes"]) read_import_notes();
     return std::move(m_);
   }
 
@@ -163,26 +172,165 @@ class Loader {
     return t;
   }
 
-  // A coordinate and the joint axis it turns (identity amount).
-  void read_coordinate(const YAML::Node& n, const std::string& name, int joint, const Vec3& axis) {
-    const std::string field = "joints." + m_.joints[joint].name + ".coordinates." + name;
-    r_.allow_only(n, {"range", "default"}, field);
+  // ---- Functions (docs/model_file.md, "Functions") ---------------------------------------
+  // Numbers in SI (rad, m) whatever `units` says: one function may map an angle to a length.
+  void read_functions() {
+    const YAML::Node list = root_["functions"];
+    r_.expect_sequence(list, "functions");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node n = list[i];
+      std::string field = "functions[" + std::to_string(i) + "]";
+      r_.allow_only(n, {"name", "kind", "value", "slope", "intercept", "coefficients", "x", "y", "scale"}, field);
+      const std::string name = r_.text(r_.require(n, "name", field), field + ".name");
+      field = "functions." + name;
+      if (!functions_.add(name)) r_.fail(n["name"], field, "duplicate function name");
+      const YAML::Node kind = r_.require(n, "kind", field);
+      const std::string k = r_.text(kind, field + ".kind");
+      auto only = [&](std::initializer_list<const char*> keys) {
+        for (const char* key : {"value", "slope", "intercept", "coefficients", "x", "y"}) {
+          bool allowed = false;
+          for (const char* a : keys) allowed = allowed || std::string(a) == key;
+          if (n[key] && !allowed) r_.fail(n[key], field + "." + key, "a " + k + " function has no such field");
+        }
+      };
+      auto value = [&](const char* key) { return r_.number(r_.require(n, key, field), field + "." + key, 1.0, limits::kFunctionValue); };
+      ScalarFunction f;
+      try {
+        if (k == "constant") {
+          only({"value"});
+          f = make_constant(value("value"));
+        } else if (k == "linear") {
+          only({"slope", "intercept"});
+          const double slope = value("slope");
+          f = make_linear(slope, value("intercept"));
+        } else if (k == "polynomial") {
+          only({"coefficients"});
+          f = make_polynomial(numbers(r_.require(n, "coefficients", field), field + ".coefficients"));
+        } else if (k == "piecewise_linear" || k == "simm_spline") {
+          only({"x", "y"});
+          std::vector<double> x = numbers(r_.require(n, "x", field), field + ".x");
+          std::vector<double> y = numbers(r_.require(n, "y", field), field + ".y");
+          f = k == "simm_spline" ? make_spline(std::move(x), std::move(y)) : make_piecewise_linear(std::move(x), std::move(y));
+        } else {
+          r_.fail(kind, field + ".kind", "unknown function kind '" + k + "'" +
+                  suggest(k, {"constant", "linear", "polynomial", "piecewise_linear", "simm_spline"}));
+        }
+      } catch (const std::invalid_argument& e) {
+        r_.fail(n, field, e.what());
+      }
+      if (n["scale"]) f.scale = r_.number(n["scale"], field + ".scale", 1.0, limits::kFunctionValue);
+      m_.functions.push_back(std::move(f));
+    }
+  }
+
+  // A non-empty list of numbers within limits::kFunctionValue.
+  std::vector<double> numbers(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() == 0) r_.fail(node, field, "expected a non-empty list of numbers");
+    std::vector<double> out;
+    out.reserve(node.size());
+    for (size_t i = 0; i < node.size(); ++i)
+      out.push_back(r_.number(node[i], field + "[" + std::to_string(i) + "]", 1.0, limits::kFunctionValue));
+    return out;
+  }
+
+  int function(const YAML::Node& node, const std::string& field) const {
+    const std::string name = r_.text(node, field);
+    const int i = functions_.find(name);
+    if (i < 0) r_.fail(node, field, "unknown function '" + name + "'" + suggest(name, functions_.names()));
+    return i;
+  }
+
+  int coordinate(const YAML::Node& node, const std::string& field) const {
+    const std::string name = r_.text(node, field);
+    const int i = coordinates_.find(name);
+    if (i < 0) r_.fail(node, field, "unknown coordinate '" + name + "'" + suggest(name, coordinates_.names()));
+    return i;
+  }
+
+  // ---- Joints and coordinates -------------------------------------------------------------
+  // A coordinate of `joint`: range and default in the angle unit (rotational) or the length
+  // unit (translational); who drives it. `listed`: an entry of a general joint's list, which
+  // names itself and says what it measures.
+  void read_coordinate(const YAML::Node& n, std::string name, int joint, bool listed) {
+    std::string field = "joints." + m_.joints[joint].name + ".coordinates" + (listed ? "" : ".") + name;
+    if (listed) {
+      r_.allow_only(n, {"name", "motion", "range", "default", "clamped", "driver", "coupled_to", "function"}, field);
+      name = r_.text(r_.require(n, "name", field), field + ".name");
+      field = "joints." + m_.joints[joint].name + ".coordinates." + name;
+    } else {
+      r_.allow_only(n, {"range", "default", "clamped", "driver", "coupled_to", "function"}, field);
+    }
     Coordinate c;
     c.name = name;
     c.joint = joint;
+    if (!coordinates_.add(name)) r_.fail(listed ? n["name"] : n, field, "duplicate coordinate name");
+    if (listed && n["motion"]) {
+      const std::string motion = r_.text(n["motion"], field + ".motion");
+      if (motion == "translational") c.motion = CoordinateMotion::translational;
+      else if (motion != "rotational")
+        r_.fail(n["motion"], field + ".motion", "unknown motion '" + motion + "'" + suggest(motion, {"rotational", "translational"}));
+    }
+    const bool angle = c.motion == CoordinateMotion::rotational;
+    const double unit = angle ? u_.angle : u_.length;
+    const limits::Bounds& bounds = angle ? limits::kAngle : limits::kPosition;
     const YAML::Node range = r_.require(n, "range", field);
     if (!range.IsSequence() || range.size() != 2) r_.fail(range, field + ".range", "expected [lower, upper]");
-    c.lower = r_.number(range[0], field + ".range[0]", u_.angle, limits::kAngle);
-    c.upper = r_.number(range[1], field + ".range[1]", u_.angle, limits::kAngle);
+    c.lower = r_.number(range[0], field + ".range[0]", unit, limits::kCoordinateRange);
+    c.upper = r_.number(range[1], field + ".range[1]", unit, limits::kCoordinateRange);
     if (!(c.lower < c.upper)) r_.fail(range, field + ".range", "lower limit must be below the upper limit");
-    c.default_value = n["default"] ? r_.number(n["default"], field + ".default", u_.angle, limits::kAngle) : 0.0;
+    c.default_value = n["default"] ? r_.number(n["default"], field + ".default", unit, bounds) : 0.0;
     if (c.default_value < c.lower || c.default_value > c.upper)
       r_.fail(n["default"], field + ".default", "default lies outside the range");
-    JointAxis a;
-    a.axis = axis;
-    a.coordinate = static_cast<int>(m_.coordinates.size());
-    m_.joints[joint].axes.push_back(a);
+    if (n["clamped"]) c.clamped = flag(n["clamped"], field + ".clamped");
+    if (n["driver"]) {
+      const std::string d = r_.text(n["driver"], field + ".driver");
+      if (d == "locked") c.driver = CoordinateDriver::locked;
+      else if (d == "coupled") c.driver = CoordinateDriver::coupled;
+      else if (d != "user")
+        r_.fail(n["driver"], field + ".driver", "unknown driver '" + d + "'" + suggest(d, {"user", "locked", "coupled"}) +
+                (d == "scapulothoracic" ? " (the scapulothoracic section sets it)" : ""));
+    }
+    const int index = static_cast<int>(m_.coordinates.size());
+    if (c.driver == CoordinateDriver::coupled) {
+      const YAML::Node to = r_.require(n, "coupled_to", field);
+      pending_couplers_.push_back({index, to, r_.require(n, "function", field), field});
+    } else {
+      for (const char* key : {"coupled_to", "function"})
+        if (n[key]) r_.fail(n[key], field + "." + key, "only a coordinate with 'driver: coupled' has this field");
+    }
     m_.coordinates.push_back(c);
+  }
+
+  bool flag(const YAML::Node& node, const std::string& field) const {
+    const std::string v = r_.text(node, field);
+    if (v == "true") return true;
+    if (v == "false") return false;
+    r_.fail(node, field, "expected true or false, got '" + v + "'");
+  }
+
+  // One elementary motion of a general joint (model.hpp, JointAxis).
+  JointAxis read_axis(const YAML::Node& n, const std::string& field, const Joint& j) {
+    r_.allow_only(n, {"motion", "axis", "coordinate", "constant", "function"}, field);
+    JointAxis a;
+    const std::string motion = r_.text(r_.require(n, "motion", field), field + ".motion");
+    if (motion == "translation") a.motion = JointAxis::Motion::translation;
+    else if (motion != "rotation")
+      r_.fail(n["motion"], field + ".motion", "unknown motion '" + motion + "'" + suggest(motion, {"rotation", "translation"}));
+    a.axis = unit_direction(r_.require(n, "axis", field), field + ".axis");
+    if (n["coordinate"] && !n["constant"]) {
+      a.coordinate = coordinate(n["coordinate"], field + ".coordinate");
+      if (a.coordinate < j.first_coordinate || a.coordinate >= j.first_coordinate + j.coordinate_count)
+        r_.fail(n["coordinate"], field + ".coordinate", "not a coordinate of joint '" + j.name + "'");
+      if (n["function"]) a.function = function(n["function"], field + ".function");
+    } else if (n["constant"] && !n["coordinate"]) {
+      const bool rotation = a.motion == JointAxis::Motion::rotation;
+      a.constant = r_.number(n["constant"], field + ".constant", rotation ? u_.angle : u_.length,
+                             rotation ? limits::kAngle : limits::kPosition);
+      if (n["function"]) r_.fail(n["function"], field + ".function", "a constant axis has no function");
+    } else {
+      r_.fail(n, field, "expected either a coordinate (with an optional function) or a constant");
+    }
+    return a;
   }
 
   void read_joints() {
@@ -191,7 +339,7 @@ class Loader {
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       std::string field = "joints[" + std::to_string(i) + "]";
-      r_.allow_only(n, {"name", "type", "parent", "child", "reference", "local", "coordinates"}, field);
+      r_.allow_only(n, {"name", "type", "parent", "child", "reference", "local", "coordinates", "axes"}, field);
       Joint j;
       j.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "joints." + j.name;
@@ -201,7 +349,8 @@ class Loader {
       if (t == "ball") j.type = JointType::ball;
       else if (t == "hinge") j.type = JointType::hinge;
       else if (t == "weld") j.type = JointType::weld;
-      else r_.fail(type, field + ".type", "unknown joint type '" + t + "'" + suggest(t, {"ball", "hinge", "weld"}));
+      else if (t == "custom") j.type = JointType::custom;
+      else r_.fail(type, field + ".type", "unknown joint type '" + t + "'" + suggest(t, {"ball", "hinge", "weld", "custom"}));
       j.parent = body(r_.require(n, "parent", field), field + ".parent");
       j.child = body(r_.require(n, "child", field), field + ".child");
       if (m_.bodies[j.child].parent != j.parent)
@@ -216,22 +365,35 @@ class Loader {
       m_.bodies[j.child].joint = index;
       j.first_coordinate = static_cast<int>(m_.coordinates.size());
       m_.joints.push_back(j);
+      if (n["axes"]) {
+        read_general_joint(n, field, index);
+        continue;
+      }
+      if (j.type == JointType::custom) r_.require(n, "axes", field);
       if (j.type == JointType::weld) {
         if (n["coordinates"]) r_.fail(n["coordinates"], field + ".coordinates", "a weld joint has no coordinates");
         continue;
       }
+      // The short forms: a ball turns about z, y, x (θ, φ, ψ; SPEC §1), a hinge about z.
       const YAML::Node coords = r_.require(n, "coordinates", field);
       if (j.type == JointType::ball) {
         r_.allow_only(coords, {"z", "y", "x"}, field + ".coordinates");
-        // Euler order θ about z, φ about y, ψ about x (SPEC §1): coordinates stored in that order.
         const char* axes[3] = {"z", "y", "x"};
         const Vec3 units[3] = {Vec3::UnitZ(), Vec3::UnitY(), Vec3::UnitX()};
-        for (int k = 0; k < 3; ++k)
-          read_coordinate(r_.require(coords, axes[k], field + ".coordinates"), j.name + "." + axes[k], index, units[k]);
+        for (int k = 0; k < 3; ++k) {
+          JointAxis a;
+          a.axis = units[k];
+          a.coordinate = static_cast<int>(m_.coordinates.size());
+          m_.joints[index].axes.push_back(a);
+          read_coordinate(r_.require(coords, axes[k], field + ".coordinates"), j.name + "." + axes[k], index, false);
+        }
         m_.joints[index].coordinate_count = 3;
       } else {
         r_.allow_only(coords, {j.name.c_str()}, field + ".coordinates");
-        read_coordinate(r_.require(coords, j.name, field + ".coordinates"), j.name, index, Vec3::UnitZ());
+        JointAxis a;
+        a.coordinate = static_cast<int>(m_.coordinates.size());
+        m_.joints[index].axes.push_back(a);
+        read_coordinate(r_.require(coords, j.name, field + ".coordinates"), j.name, index, false);
         m_.joints[index].coordinate_count = 1;
       }
     }
@@ -239,6 +401,77 @@ class Loader {
       if (m_.bodies[b].parent >= 0 && m_.bodies[b].joint < 0)
         r_.fail(list, "joints", "body '" + m_.bodies[b].name + "' has no joint to its parent '" +
                 m_.bodies[m_.bodies[b].parent].name + "'");
+  }
+
+  // The general form: a list of coordinates and the axes they move (OpenSim's CustomJoint).
+  // `type` is then the joint's label; ball, hinge and weld still hold 3, 1 and 0 coordinates.
+  void read_general_joint(const YAML::Node& n, const std::string& field, int index) {
+    Joint& j = m_.joints[index];
+    if (n["coordinates"]) {
+      const YAML::Node coords = n["coordinates"];
+      if (!coords.IsSequence())
+        r_.fail(coords, field + ".coordinates", "with 'axes', expected a list of coordinates [{name: ..., range: ...}]");
+      for (size_t k = 0; k < coords.size(); ++k) {
+        std::string label = "[";
+        label += std::to_string(k);
+        label += "]";
+        read_coordinate(coords[k], label, index, true);
+      }
+      m_.joints[index].coordinate_count = static_cast<int>(coords.size());
+    }
+    const int expected = j.type == JointType::ball ? 3 : j.type == JointType::hinge ? 1 : j.type == JointType::weld ? 0 : -1;
+    if (expected >= 0 && j.coordinate_count != expected)
+      r_.fail(n["type"], field + ".type", "a " + r_.text(n["type"], field + ".type") + " joint has " + std::to_string(expected) +
+              " coordinate" + (expected == 1 ? "" : "s") + ", not " + std::to_string(j.coordinate_count));
+    const YAML::Node axes = n["axes"];
+    r_.expect_sequence(axes, field + ".axes");
+    bool translated = false;
+    for (size_t k = 0; k < axes.size(); ++k) {
+      const std::string af = field + ".axes[" + std::to_string(k) + "]";
+      const JointAxis a = read_axis(axes[k], af, m_.joints[index]);
+      // forward_kinematics composes the rotations in sequence and adds the translations in the
+      // reference frame: rotations first, as OpenSim's SpatialTransform orders them.
+      if (a.motion == JointAxis::Motion::translation) translated = true;
+      else if (translated) r_.fail(axes[k], af + ".motion", "rotations come before translations");
+      m_.joints[index].axes.push_back(a);
+    }
+  }
+
+  // Couplers in an order that computes every independent coordinate before it is used
+  // (model.hpp, CoordinateCoupler): coordinate order, a coupler waiting for the one that
+  // sets its independent coordinate.
+  void resolve_couplers() {
+    std::vector<int> coupled_by(m_.coordinates.size(), -1);  // pending index
+    std::vector<int> independent(pending_couplers_.size());
+    for (size_t i = 0; i < pending_couplers_.size(); ++i) {
+      const PendingCoupler& p = pending_couplers_[i];
+      independent[i] = coordinate(p.coupled_to, p.field + ".coupled_to");
+      if (independent[i] == p.dependent) r_.fail(p.coupled_to, p.field + ".coupled_to", "a coordinate cannot follow itself");
+      coupled_by[p.dependent] = static_cast<int>(i);
+    }
+    if (pending_couplers_.size() > static_cast<size_t>(kMaxCouplers))
+      r_.fail(pending_couplers_[kMaxCouplers].coupled_to, pending_couplers_[kMaxCouplers].field,
+              "more than " + std::to_string(kMaxCouplers) + " coupled coordinates");
+    std::vector<bool> done(pending_couplers_.size(), false);
+    for (size_t placed = 0; placed < pending_couplers_.size();) {
+      bool progress = false;
+      for (size_t i = 0; i < pending_couplers_.size(); ++i) {
+        if (done[i]) continue;
+        const int waits_for = coupled_by[independent[i]];
+        if (waits_for >= 0 && !done[waits_for]) continue;
+        const PendingCoupler& p = pending_couplers_[i];
+        m_.couplers.push_back({p.dependent, independent[i], function(p.function, p.field + ".function")});
+        done[i] = true;
+        ++placed;
+        progress = true;
+      }
+      if (!progress) {
+        size_t first = 0;
+        while (done[first]) ++first;
+        r_.fail(pending_couplers_[first].coupled_to, pending_couplers_[first].field + ".coupled_to",
+                "the couplings form a cycle");
+      }
+    }
   }
 
   void read_scapulothoracic() {
@@ -276,8 +509,13 @@ class Loader {
       if (rh["ratio"]) s.rhythm.ratio = r_.number(rh["ratio"], field + ".rhythm.ratio", 1.0, limits::kRhythmRatio);
     }
     const Joint& j = m_.joints[s.joint];
-    for (int k = 0; k < j.coordinate_count; ++k)
-      m_.coordinates[j.first_coordinate + k].driver = CoordinateDriver::scapulothoracic;
+    for (int k = 0; k < j.coordinate_count; ++k) {
+      Coordinate& c = m_.coordinates[j.first_coordinate + k];
+      if (c.driver != CoordinateDriver::user)
+        r_.fail(joint, field + ".joint", "coordinate '" + c.name + "' of joint '" + jn + "' is " + to_string(c.driver) +
+                ": the scapulothoracic contact sets all of the joint's coordinates");
+      c.driver = CoordinateDriver::scapulothoracic;
+    }
   }
 
   // The glenoid frame (model.hpp, Glenoid): x from the joint centre to the glenoid centre,
@@ -339,7 +577,7 @@ class Loader {
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       std::string field = "obstacles[" + std::to_string(i) + "]";
-      r_.allow_only(n, {"name", "body", "shape", "centre", "radius", "axis", "length", "side"}, field);
+      r_.allow_only(n, {"name", "body", "shape", "centre", "rotation", "radius", "axis", "length", "side"}, field);
       Obstacle o;
       o.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "obstacles." + o.name;
@@ -348,7 +586,15 @@ class Loader {
       const YAML::Node shape = r_.require(n, "shape", field);
       const std::string s = r_.text(shape, field + ".shape");
       o.body_T_obstacle.translation = r_.vec3(r_.require(n, "centre", field), field + ".centre", u_.length, limits::kPosition);
+      // The obstacle frame given whole (as a written model gives it), or built from the axis.
+      const bool rotated = static_cast<bool>(n["rotation"]);
+      if (rotated) {
+        if (n["axis"]) r_.fail(n["axis"], field + ".axis", "give either 'rotation' or 'axis', not both");
+        o.body_T_obstacle.rotation = r_.rotation(n["rotation"], field + ".rotation");
+      }
       o.radius = r_.number(r_.require(n, "radius", field), field + ".radius", u_.length, limits::kSize);
+      // Each shape's own fields. Shapes to come (ellipsoid: radii; torus: two radii) go here,
+      // their frame given by `rotation` as above.
       if (s == "sphere") {
         o.shape = ObstacleShape::sphere;
         for (const char* k : {"axis", "length", "side"})
@@ -356,20 +602,30 @@ class Loader {
       } else if (s == "cylinder") {
         o.shape = ObstacleShape::cylinder;
         o.length = r_.number(r_.require(n, "length", field), field + ".length", u_.length, limits::kSize);
-        const YAML::Node axis_node = r_.require(n, "axis", field);
-        Vec3 axis = direction(axis_node, field + ".axis");
-        // Obstacle frame: z along the axis, x towards the permitted side (or any perpendicular).
-        Vec3 x = axis.unitOrthogonal();
-        if (n["side"]) {
-          Vec3 side = direction(n["side"], field + ".side");
-          side -= side.dot(axis) * axis;
-          if (side.norm() < 1e-9) r_.fail(n["side"], field + ".side", "must not be parallel to the axis");
-          x = side.normalized();
-          o.side = Vec3::UnitX();
+        if (rotated) {
+          // `side` in the obstacle frame: a direction in its x-y plane (the axis is z).
+          if (n["side"]) {
+            const Vec3 side = unit_direction(n["side"], field + ".side");
+            if (std::abs(side.z()) > kParallelTolerance)
+              r_.fail(n["side"], field + ".side", "with 'rotation', the side is in the obstacle frame: perpendicular to its z axis");
+            o.side = side;
+          }
+        } else {
+          const YAML::Node axis_node = r_.require(n, "axis", field);
+          Vec3 axis = direction(axis_node, field + ".axis");
+          // Obstacle frame: z along the axis, x towards the permitted side (or any perpendicular).
+          Vec3 x = axis.unitOrthogonal();
+          if (n["side"]) {
+            Vec3 side = direction(n["side"], field + ".side");
+            side -= side.dot(axis) * axis;
+            if (side.norm() < 1e-9) r_.fail(n["side"], field + ".side", "must not be parallel to the axis");
+            x = side.normalized();
+            o.side = Vec3::UnitX();
+          }
+          o.body_T_obstacle.rotation.col(0) = x;
+          o.body_T_obstacle.rotation.col(1) = axis.cross(x);
+          o.body_T_obstacle.rotation.col(2) = axis;
         }
-        o.body_T_obstacle.rotation.col(0) = x;
-        o.body_T_obstacle.rotation.col(1) = axis.cross(x);
-        o.body_T_obstacle.rotation.col(2) = axis;
       } else {
         r_.fail(shape, field + ".shape", "unknown shape '" + s + "'" + suggest(s, {"sphere", "cylinder"}));
       }
@@ -377,11 +633,42 @@ class Loader {
     }
   }
 
-  PathPoint point(const YAML::Node& n, const std::string& field) {
-    r_.allow_only(n, {"body", "point"}, field);
+  // A path point: fixed, moving (OpenSim's MovingPathPoint) and, between the ends, conditional
+  // (ConditionalPathPoint). The moving functions give the point in `frame`; `point` holds the
+  // components no function gives.
+  PathPoint point(const YAML::Node& n, const std::string& field, bool end) {
+    r_.allow_only(n, {"body", "point", "moving", "active"}, field);
     PathPoint p;
     p.body = body(r_.require(n, "body", field), field + ".body");
     p.position = r_.vec3(r_.require(n, "point", field), field + ".point", u_.length, limits::kPosition);
+    if (n["moving"]) {
+      const YAML::Node mv = n["moving"];
+      const std::string mf = field + ".moving";
+      r_.allow_only(mv, {"coordinate", "frame", "x", "y", "z"}, mf);
+      p.moving_coordinate = coordinate(r_.require(mv, "coordinate", mf), mf + ".coordinate");
+      if (mv["frame"]) p.body_T_frame = frame(mv["frame"], mf + ".frame");
+      bool any = false;
+      for (int k = 0; k < 3; ++k) {
+        const char key[2] = {"xyz"[k], '\0'};
+        if (!mv[key]) continue;
+        p.moving_function[k] = function(mv[key], mf + "." + key);
+        any = true;
+      }
+      if (!any) r_.fail(mv, mf, "a moving point needs a function for at least one of x, y, z");
+    }
+    if (n["active"]) {
+      const YAML::Node ac = n["active"];
+      const std::string af = field + ".active";
+      if (end) r_.fail(ac, af, "an origin or insertion is always on the path (only via points may be conditional)");
+      r_.allow_only(ac, {"coordinate", "range"}, af);
+      p.active_coordinate = coordinate(r_.require(ac, "coordinate", af), af + ".coordinate");
+      const bool angle = m_.coordinates[p.active_coordinate].motion == CoordinateMotion::rotational;
+      const YAML::Node range = r_.require(ac, "range", af);
+      if (!range.IsSequence() || range.size() != 2) r_.fail(range, af + ".range", "expected [lower, upper]");
+      p.active_lower = r_.number(range[0], af + ".range[0]", angle ? u_.angle : u_.length, limits::kCoordinateRange);
+      p.active_upper = r_.number(range[1], af + ".range[1]", angle ? u_.angle : u_.length, limits::kCoordinateRange);
+      if (!(p.active_lower <= p.active_upper)) r_.fail(range, af + ".range", "lower limit must not exceed the upper limit");
+    }
     return p;
   }
 
@@ -391,7 +678,8 @@ class Loader {
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       std::string field = "muscles[" + std::to_string(i) + "]";
-      r_.allow_only(n, {"name", "pcsa", "max_stress", "lines"}, field);
+      r_.allow_only(n, {"name", "pcsa", "max_stress", "optimal_fibre_length", "tendon_slack_length", "pennation_angle", "lines"},
+                    field);
       Muscle mu;
       mu.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "muscles." + mu.name;
@@ -399,6 +687,13 @@ class Loader {
       mu.pcsa = r_.number(r_.require(n, "pcsa", field), field + ".pcsa", u_.area, limits::kPcsa);
       mu.max_stress = n["max_stress"] ? r_.number(n["max_stress"], field + ".max_stress", u_.stress, limits::kMaxStress)
                                       : m_.default_max_stress;
+      // Fibre and tendon properties, kept for fibre dynamics (model.hpp, Muscle).
+      if (n["optimal_fibre_length"])
+        mu.optimal_fibre_length = r_.number(n["optimal_fibre_length"], field + ".optimal_fibre_length", u_.length, limits::kMuscleLength);
+      if (n["tendon_slack_length"])
+        mu.tendon_slack_length = r_.number(n["tendon_slack_length"], field + ".tendon_slack_length", u_.length, limits::kMuscleLength);
+      if (n["pennation_angle"])
+        mu.pennation_angle = r_.number(n["pennation_angle"], field + ".pennation_angle", u_.angle, limits::kPennation);
       const int muscle_index = static_cast<int>(m_.muscles.size());
       const YAML::Node lines = r_.require(n, "lines", field);
       r_.expect_sequence(lines, field + ".lines");
@@ -414,8 +709,8 @@ class Loader {
         lf = "lines." + line.name;
         if (!lines_.add(line.name)) r_.fail(ln["name"], lf, "duplicate line name");
         line.muscle = muscle_index;
-        line.origin = point(r_.require(ln, "origin", lf), lf + ".origin");
-        line.insertion = point(r_.require(ln, "insertion", lf), lf + ".insertion");
+        line.origin = point(r_.require(ln, "origin", lf), lf + ".origin", true);
+        line.insertion = point(r_.require(ln, "insertion", lf), lf + ".insertion", true);
         line.pcsa_fraction = 1.0 / static_cast<double>(lines.size());
         if (ln["pcsa_fraction"]) {
           line.pcsa_fraction = r_.positive(ln["pcsa_fraction"], lf + ".pcsa_fraction");
@@ -438,6 +733,7 @@ class Loader {
 
   void read_path(const YAML::Node& path, const std::string& field, ActionLine& line) {
     r_.expect_sequence(path, field);
+    int in_stretch = 0;  // obstacles since the last point always on the path (wrap_path.hpp)
     for (size_t e = 0; e < path.size(); ++e) {
       const YAML::Node pe = path[e];
       const std::string ef = field + "[" + std::to_string(e) + "]";
@@ -449,9 +745,13 @@ class Loader {
         if (element.obstacle < 0)
           r_.fail(pe["obstacle"], ef + ".obstacle", "unknown obstacle '" + name + "'" + suggest(name, obstacles_.names()));
         element.kind = PathElement::Kind::obstacle;
+        if (++in_stretch > kMaxSubpathObstacles)
+          r_.fail(pe, ef, "more than " + std::to_string(kMaxSubpathObstacles) +
+                  " obstacles between two points that are always on the path");
       } else if (pe["via"] && !pe["obstacle"]) {
         element.kind = PathElement::Kind::via;
-        element.via = point(pe["via"], ef + ".via");
+        element.via = point(pe["via"], ef + ".via", false);
+        if (element.via.active_coordinate < 0) in_stretch = 0;
       } else {
         r_.fail(pe, ef, "expected either {obstacle: NAME} or {via: {body: B, point: [x, y, z]}}");
       }
@@ -468,11 +768,34 @@ class Loader {
     return v / length;
   }
 
+  // A coupled coordinate, resolved once every coordinate is known.
+  struct PendingCoupler {
+    int dependent;
+    YAML::Node coupled_to, function;
+    std::string field;
+  };
+
+  // A direction as written when it is a unit vector to within rounding (so a written model
+  // reads back bit for bit), else normalised.
+  Vec3 unit_direction(const YAML::Node& node, const std::string& field) const {
+    const Vec3 v = r_.vec3(node, field);
+    const double length = v.stableNorm();
+    if (!(length >= 1e-9)) r_.fail(node, field, "zero-length direction");
+    return std::abs(length - 1.0) <= kUnitRounding ? v : Vec3(v / length);
+  }
+
+  void read_import_notes() {
+    const YAML::Node list = root_["import_notes"];
+    r_.expect_sequence(list, "import_notes");
+    for (size_t i = 0; i < list.size(); ++i) m_.import_notes.push_back(r_.text(list[i], "import_notes[" + std::to_string(i) + "]"));
+  }
+
   const YamlReader& r_;
   const YAML::Node root_;
   Units u_;
   Model m_;
-  NameIndex bodies_, joints_, obstacles_, muscles_, lines_;  // in Model order
+  NameIndex bodies_, joints_, coordinates_, functions_, obstacles_, muscles_, lines_;  // in Model order
+  std::vector<PendingCoupler> pending_couplers_;
 };
 
 }  // namespace
