@@ -18,5 +18,6 @@ void add_validate_command(CLI::App& app, GlobalOptions& global);
 void add_solve_command(CLI::App& app, GlobalOptions& global);
 void add_run_command(CLI::App& app, GlobalOptions& global);
 void add_bench_command(CLI::App& app, GlobalOptions& global);
+void add_convert_command(CLI::App& app, GlobalOptions& global);
 
 }  // namespace sinew::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   add_solve_command(app, global);
   add_run_command(app, global);
   add_bench_command(app, global);
+  add_convert_command(app, global);
 
   try {
     app.parse(argc, argv);

@@ -14,6 +14,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "load_options.hpp"
+#include "output_files.hpp"
 #include "sinew/batch/motion.hpp"
 #include "sinew/batch/run_motion.hpp"
 #include "sinew/error.hpp"
@@ -46,19 +47,6 @@ extern "C" void on_interrupt(int signal) {
 constexpr int kThreadsPerCore = 4;
 
 int cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
-
-// Refuses an output that is one of the inputs (it would be replaced by the results).
-void refuse_overwriting_inputs(const std::string& out, const std::vector<std::pair<std::string, std::string>>& inputs) {
-  namespace fs = std::filesystem;
-  std::error_code e;
-  const fs::path target = fs::weakly_canonical(out, e);
-  for (const auto& [option, path] : inputs) {
-    if (path.empty()) continue;
-    std::error_code e1, e2;
-    const bool same = fs::exists(out, e1) ? fs::equivalent(out, path, e2) : fs::weakly_canonical(path, e2) == target;
-    if (same) throw InputError(out, 0, "--out", "is the same file as " + option + " " + path + ": refusing to overwrite an input");
-  }
-}
 
 class Progress {
  public:

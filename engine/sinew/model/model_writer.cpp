@@ -294,16 +294,17 @@ class Writer {
     out_ << "obstacles:\n";
     for (const Obstacle& o : m_.obstacles) {
       out_ << "  - {name: " << quoted(o.name) << ", body: " << quoted(m_.bodies[o.body].name);
-      // The frame is written whole; a cylinder's needs it (its axis is the frame's z).
+      // The frame is written whole, last; a cylinder's needs it (its axis is the frame's z).
       const bool cylinder = o.shape == ObstacleShape::cylinder;
       out_ << ", shape: " << (cylinder ? "cylinder" : "sphere") << ", centre: " << vec(o.body_T_obstacle.translation);
-      if (cylinder || o.body_T_obstacle.rotation != Mat3::Identity())
-        out_ << ",\n     rotation: " << rotation(o.body_T_obstacle.rotation) << "\n    ";
       out_ << ", radius: " << num(o.radius);
       if (cylinder) {
         out_ << ", length: " << num(o.length);
         if (o.side != Vec3::Zero()) out_ << ", side: " << vec(o.side);
       }
+      // Shapes to come (ellipsoid, torus) add their own fields here.
+      if (cylinder || o.body_T_obstacle.rotation != Mat3::Identity())
+        out_ << ",\n     rotation: " << rotation(o.body_T_obstacle.rotation);
       out_ << "}\n";
     }
   }
