@@ -44,6 +44,7 @@ const std::map<std::string, std::string>& bases() {
       {"solve", "solve --problem " + kExamples + "seed_10_muscles.yaml"},
       {"run", "run --motion " + kExamples + "arm_raise.mot --out " + (temp_dir() / "out.sto").string()},
       {"bench", "bench --postures 10 --rounds 1"},
+      {"convert", "convert --out " + (temp_dir() / "converted.yaml").string()},
   };
   return b;
 }
