@@ -82,6 +82,28 @@ TEST(ModelWriter, DefaultModelReadsBackEqual) {
               agreement.values, agreement.not_identical, agreement.largest_relative);
 }
 
+// Names and notes are any text: each is written plain only when YAML reads it back as the same
+// text, else double-quoted and escaped.
+TEST(ModelWriter, AnyTextReadsBackAsWritten) {
+  Model m = load_default_model();
+  const std::vector<std::string> texts = {"true", "null", "~", "1.5", "0x10", "y", "a: b", "x #y", "tab\there", "quote\"d",
+                                          "back\\slash", "\xc3\xbcn\xc3\xafcode", "", " leading space", "[bracket",
+                                          "-dash", "line\nbreak", "bell\x07", "'single'", "{brace}", "a,b", "*star", "&amp",
+                                          "!tag", "%percent", "@at", "`tick", "trailing "};
+  m.import_notes = texts;
+  m.name = "name: with \"everything\"";
+  m.muscles[0].name = "true";
+  m.lines[0].name = "null";
+  m.bodies[6].name = "~";  // the hand
+  const Model again = load_model_text(model_yaml(m), "written.yaml");
+  EXPECT_EQ(again.import_notes, texts);
+  EXPECT_EQ(again.name, m.name);
+  EXPECT_EQ(again.muscles[0].name, "true");
+  EXPECT_EQ(again.lines[0].name, "null");
+  EXPECT_EQ(again.bodies[6].name, "~");
+  EXPECT_EQ(again.hand_body, 6);
+}
+
 TEST(ModelWriter, ReferenceModelsReadBackEqualAndEvaluateTheSame) {
   for (const char* name : kReferenceModels) {
     const std::string path = reference(name);
