@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 
 #include "sinew/error.hpp"
 #include "sinew/evaluate.hpp"
@@ -272,6 +274,30 @@ TEST(GeneralModelFile, DefectsAreRefusedWithFileLineAndField) {
       EXPECT_NE(std::string(e.what()).find("edited.yaml:"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
     }
+  }
+}
+
+// The short forms take the drivers too; a coupling may not follow a coordinate the
+// scapulothoracic contact solves, since couplings are applied before that solve.
+TEST(GeneralModelFile, CouplingToAScapulothoracicCoordinateIsRefused) {
+  std::ifstream in(SINEW_SOURCE_DIR "/models/default_arm.yaml");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  std::string text = buffer.str();
+  const std::string ur = "UR: {range: [-85, 70], default: 0}";
+  ASSERT_NE(text.find(ur), std::string::npos);
+  text.replace(text.find("bodies:"), 7, "functions:\n  - {name: follow, kind: linear, slope: 0.1, intercept: 0}\nbodies:");
+  const std::string coupled = "UR: {range: [-85, 70], default: 0, driver: coupled, coupled_to: UH, function: follow}";
+  const Model ok = load_model_text(std::string(text).replace(text.find(ur), ur.size(), coupled), "coupled.yaml");
+  EXPECT_EQ(ok.coordinates[ok.coordinate_index("UR")].driver, CoordinateDriver::coupled);
+  const std::string to_ac = "UR: {range: [-85, 70], default: 0, driver: coupled, coupled_to: AC.y, function: follow}";
+  text.replace(text.find(ur), ur.size(), to_ac);
+  try {
+    load_model_text(text, "edited.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "scapulothoracic.joint") << e.what();
+    EXPECT_NE(std::string(e.what()).find("'UR' is coupled to 'AC.y'"), std::string::npos) << e.what();
   }
 }
 

@@ -516,6 +516,11 @@ class Loader {
                 ": the scapulothoracic contact sets all of the joint's coordinates");
       c.driver = CoordinateDriver::scapulothoracic;
     }
+    // Couplings are applied before the contact is solved (evaluate.cpp): none may follow it.
+    for (const CoordinateCoupler& k : m_.couplers)
+      if (m_.coordinates[k.independent].driver == CoordinateDriver::scapulothoracic)
+        r_.fail(joint, field + ".joint", "coordinate '" + m_.coordinates[k.dependent].name + "' is coupled to '" +
+                m_.coordinates[k.independent].name + "', which the scapulothoracic contact solves after the couplings are applied");
   }
 
   // The glenoid frame (model.hpp, Glenoid): x from the joint centre to the glenoid centre,
