@@ -203,6 +203,8 @@ TEST(GeneralModelFile, DefectsAreRefusedWithFileLineAndField) {
       {"name: half,", "name: ramp,", "functions.ramp", "duplicate function name", "name: ramp, kind: linear"},
       {"y: [0, 0.01, 0.03, 0.02]", "y: [0, 0.01, 0.03, 2e6]", "functions.lift.y[3]", "must be between"},
       {"value: 0.02", "value: 0.02, scale: .nan", "functions.fixed.scale", ""},
+      {"x: [0, 0.5, 1, 1.5], y: [0, 0.01, 0.03, 0.02]", "x: [0, 1e-110, 2e-110, 3e-110], y: [0, 1e6, 0, 1e6]",
+       "functions.lift", "overflow", "name: lift"},
       {"function: half}", "function: halve}", "joints.shoulder.coordinates.rotation.function", "did you mean 'half'"},
       {"coupled_to: elevation", "coupled_to: rotation", "joints.shoulder.coordinates.rotation.coupled_to", "itself"},
       {"coupled_to: elevation", "coupled_to: elbow", "joints.shoulder.coordinates.rotation.coupled_to", "unknown coordinate"},

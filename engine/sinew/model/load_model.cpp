@@ -219,6 +219,10 @@ class Loader {
         r_.fail(n, field, e.what());
       }
       if (n["scale"]) f.scale = r_.number(n["scale"], field + ".scale", 1.0, limits::kFunctionValue);
+      // Knots closer than the values' rounding give slopes and spline terms that overflow.
+      for (const std::vector<double>* terms : {&f.b, &f.c, &f.d})
+        for (double t : *terms)
+          if (!std::isfinite(t)) r_.fail(n, field, "knots too close for their values: the segment slopes overflow");
       m_.functions.push_back(std::move(f));
     }
   }
