@@ -152,12 +152,13 @@ TEST(Claims, NotConvergedCarriesAReason) {
   const test::RandomProblem r = test::random_feasible(rng, axes, muscles);
   ActivationSolver solver(axes, muscles);
   solver.newton_settings().max_iterations = 0;  // no Newton step at all
+  solver.barrier_method().max_iterations = 0;
   ActivationProblem p = test::make_problem(r.A, r.tau);
   p.cost = Cost::sum_power;
   p.exponent = 1.5;
   const ActivationSolution& s = solver.solve(p);
   EXPECT_EQ(s.status, SolveStatus::not_converged);
-  EXPECT_NE(s.reason.find("Newton method"), std::string::npos) << s.reason;
+  EXPECT_NE(s.reason.find("barrier method stalled"), std::string::npos) << s.reason;
 }
 
 }  // namespace

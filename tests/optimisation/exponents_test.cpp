@@ -1,9 +1,11 @@
-// Power costs over the exponents: random problems (random moment arms, weights, requests
-// from a random interior activation) solved to a 1e-9 relative KKT residual and agreeing with
-// IPOPT; and for every exponent, no claim is ever wrong.
+// Power costs over the exponents p in (1, 100]: random problems (random moment arms, weights,
+// requests from a random activation) all optimal, to a 1e-9 relative torque and KKT residual
+// (the test's own check) and agreeing with IPOPT on the activations and the cost.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 #include <random>
 
 #include "reference_solvers.hpp"
@@ -58,41 +60,152 @@ Instance random_instance(std::mt19937& rng, double p) {
   return x;
 }
 
+// The exponents of the brief: p in (1, 100], both sides of the dual's limit.
+constexpr double exponents[] = {1.01, 1.1, 1.5, 2.0, 2.5, 3.0, 4.0, 5.5, 6.0, 10.0, 50.0, 100.0};
+
+// |A a - τ|_inf / max_j (|τ_j| + Σ_i |A_ji| a_i), as claims_test.cpp.
+double torque_error(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau, const Eigen::VectorXd& a) {
+  const double scale = (tau.cwiseAbs() + A.cwiseAbs() * a.cwiseAbs()).maxCoeff();
+  return (A * a - tau).lpNorm<Eigen::Infinity>() / scale;
+}
+
+// The least max_i κ_i a_i over the feasible activations, by CLP (min t s.t. A a = τ,
+// κ_i a_i - t <= 0): t*^p <= min Σ (κ a)^p <= n t*^p, so it scales the cost to O(1) for IPOPT,
+// whose tolerances are absolute (Σ a^100 at a = 0.5 is 1e-30).
+double min_max_level(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau, const Eigen::VectorXd& kappa) {
+  const Eigen::Index m = A.rows(), n = A.cols();
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(m + n, n + 1);
+  E.topLeftCorner(m, n) = A;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    E(m + i, i) = kappa[i];
+    E(m + i, n) = -1.0;
+  }
+  Eigen::VectorXd lower(m + n), upper(m + n), c = Eigen::VectorXd::Zero(n + 1);
+  lower << tau, Eigen::VectorXd::Constant(n, -1e30);
+  upper << tau, Eigen::VectorXd::Zero(n);
+  c[n] = 1.0;
+  Eigen::VectorXd col_upper = Eigen::VectorXd::Ones(n + 1), x;
+  col_upper[n] = kappa.maxCoeff();
+  double t = 0.0;
+  EXPECT_EQ(test::clp_solve(E, lower, upper, c, Eigen::VectorXd::Zero(n + 1), col_upper, x, t),
+            test::ClpResult::optimal);
+  return t;
+}
+
+// Requests from an interior activation, or from one with muscles at both bounds (nearer the
+// edge of the strength envelope), alternately.
+Instance instance(std::mt19937& rng, double p, int k) {
+  Instance x = random_instance(rng, p);
+  if (k % 2 == 1) {
+    const test::RandomProblem r = test::random_feasible(rng, axes, muscles);
+    x.problem.torque_per_activation = r.A;
+    x.problem.torques = r.tau;
+  }
+  return x;
+}
+
+struct Worst {
+  int instances = 0, compared = 0, ipopt_failed = 0;
+  double torque = 0.0, kkt = 0.0, activation = 0.0, objective = 0.0;
+  void print(const char* name) const {
+    std::printf("%s: %d instances optimal (%d against IPOPT, where IPOPT failed on %d more); "
+                "worst torque %.2g, KKT %.2g, |a - a_IPOPT| %.2g, objective above IPOPT's by %.2g "
+                "(relative)\n",
+                name, instances, compared, ipopt_failed, torque, kkt, activation, objective);
+  }
+};
+
+// Solves, checks the claim with the test's own KKT test, and compares with IPOPT.
+void check(ActivationSolver& solver, const Instance& x, double p, bool against_ipopt, Worst& worst) {
+  const ActivationSolution& s = solver.solve(x.problem);
+  ASSERT_EQ(s.status, SolveStatus::optimal) << "p " << p << ": " << s.reason;
+  const Eigen::MatrixXd& A = x.problem.torque_per_activation;
+  const Eigen::VectorXd& tau = x.problem.torques;
+  const Eigen::Index n = A.cols();
+  // The cost normalised by its largest term (the test's own units: w a^p with max w^(1/p) a = 1),
+  // so that for p = 100 neither the weights nor λ over- or underflow.
+  Eigen::VectorXd kappa(n);
+  for (Eigen::Index i = 0; i < n; ++i) kappa[i] = std::pow(x.weights[i], 1.0 / p);
+  double beta = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) beta = std::max(beta, kappa[i] * s.activations[i]);
+  const Eigen::VectorXd w = (kappa / beta).array().pow(p).matrix();
+  const double e_torque = torque_error(A, tau, s.activations);
+  const double e_kkt = kkt_error(A, w, p, s.activations, s.scaled_multipliers);
+  EXPECT_LT(e_torque, kkt_tolerance) << p;
+  EXPECT_LT(e_kkt, kkt_tolerance) << p;
+  EXPECT_GE(s.activations.minCoeff(), 0.0);
+  EXPECT_LE(s.activations.maxCoeff(), 1.0);
+  worst.torque = std::max(worst.torque, e_torque);
+  worst.kkt = std::max(worst.kkt, e_kkt);
+  ++worst.instances;
+  if (!against_ipopt) return;
+  const double t = min_max_level(A, tau, kappa);
+  const Eigen::VectorXd v = (kappa / t).array().pow(p).matrix();
+  Eigen::VectorXd reference;
+  if (!test::ipopt_power_cost(A, tau, v, p, Eigen::VectorXd::Ones(n), reference)) {
+    ++worst.ipopt_failed;  // (IPOPT's own failure: reported, not compared)
+    return;
+  }
+  const double difference = (s.activations - reference).lpNorm<Eigen::Infinity>();
+  EXPECT_LT(difference, ipopt_tolerance) << p;
+  double f = 0.0, f_reference = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    f += v[i] * std::pow(s.activations[i], p);
+    f_reference += v[i] * std::pow(std::max(reference[i], 0.0), p);
+  }
+  // Never above IPOPT's cost beyond what activations resolved to ~1e-10 change in Σ a^p
+  // (p times their relative error).
+  EXPECT_LE(f, f_reference * (1.0 + 1e-10 * p)) << p;
+  worst.activation = std::max(worst.activation, difference);
+  worst.objective = std::max(worst.objective, (f - f_reference) / f_reference);
+  ++worst.compared;
+}
+
 TEST(Exponents, ConvergeAndAgreeWithIpopt) {
-  ActivationSolver solver(axes, muscles);
-  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(muscles);
-  for (double p : {1.01, 1.1, 1.5, 2.0, 2.5, 3.0}) {
-    std::mt19937 rng(static_cast<unsigned>(100 * p));
-    for (int k = 0; k < 60; ++k) {
-      const Instance x = random_instance(rng, p);
-      const ActivationSolution& s = solver.solve(x.problem);
-      ASSERT_EQ(s.status, SolveStatus::optimal) << "p " << p << " problem " << k << ": " << s.reason;
-      const Eigen::MatrixXd& A = x.problem.torque_per_activation;
-      EXPECT_LT(kkt_error(A, x.weights, p, s.activations, s.axis_multipliers), kkt_tolerance) << p << " " << k;
-      if (k < 8 && p >= 1.5) {  // IPOPT stalls near a = 0 for p close to 1
-        Eigen::VectorXd reference;
-        ASSERT_TRUE(test::ipopt_power_cost(A, x.problem.torques, x.weights, p, ones, reference)) << p << " " << k;
-        EXPECT_LT((s.activations - reference).lpNorm<Eigen::Infinity>(), ipopt_tolerance) << p << " " << k;
-        double f = 0.0, f_reference = 0.0;
-        for (int i = 0; i < muscles; ++i) {
-          f += x.weights[i] * std::pow(s.activations[i], p);
-          f_reference += x.weights[i] * std::pow(std::max(reference[i], 0.0), p);
-        }
-        EXPECT_NEAR(s.objective, f, 1e-12 * f) << "the reported objective is the cost";
-        EXPECT_LE(f, f_reference * (1.0 + 1e-9)) << p << " " << k;
+  // The default route (the dual up to p = 3, the barrier method beyond or when the dual's
+  // answer fails its check) and the barrier method alone, on the same problems.
+  for (bool barrier_only : {false, true}) {
+    ActivationSolver solver(axes, muscles);
+    if (barrier_only) solver.settings.dual_exponent_limit = 1.0;
+    Worst worst;
+    for (double p : exponents) {
+      std::mt19937 rng(static_cast<unsigned>(100 * p));
+      for (int k = 0; k < 40; ++k) {
+        const Instance x = instance(rng, p, k);
+        // IPOPT stalls near a = 0 for p close to 1.
+        check(solver, x, p, k < 6 && p >= 1.5, worst);
+        if (HasFatalFailure()) return;
       }
     }
+    worst.print(barrier_only ? "barrier method alone" : "default route");
+    EXPECT_EQ(worst.instances, 40 * static_cast<int>(std::size(exponents)));
+  }
+}
+
+TEST(Exponents, ObjectiveIsTheCost) {
+  ActivationSolver solver(axes, muscles);
+  for (double p : {1.5, 4.0, 10.0}) {
+    std::mt19937 rng(static_cast<unsigned>(3 * p));
+    const Instance x = random_instance(rng, p);
+    const ActivationSolution& s = solver.solve(x.problem);
+    ASSERT_EQ(s.status, SolveStatus::optimal) << p << ": " << s.reason;
+    double f = 0.0;
+    for (int i = 0; i < muscles; ++i) f += x.weights[i] * std::pow(s.activations[i], p);
+    EXPECT_NEAR(s.objective, f, 1e-12 * f) << p;
   }
 }
 
 TEST(Exponents, StressCostConverges) {
-  // Crowninshield & Brand's stress criterion for n = 2, 3 on random PCSA and forces.
+  // Crowninshield & Brand's stress criterion Σ (F/PCSA)^n on random PCSA and forces: the same
+  // problem as Σ w a^n with w = (F_max/PCSA)^n, scaled here by the largest so that n = 100
+  // stays finite ((F/PCSA)^100 ~ 1e600 Pa^100).
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> pcsa(2e-4, 2e-3), force(100.0, 1000.0);
   ActivationSolver solver(axes, muscles);
-  for (double n : {2.0, 3.0}) {
-    for (int k = 0; k < 60; ++k) {
-      Instance x = random_instance(rng, n);
+  Worst worst;
+  for (double n : exponents) {
+    for (int k = 0; k < 20; ++k) {
+      Instance x = instance(rng, n, k);
       ActivationProblem& p = x.problem;
       p.cost = Cost::stress;
       p.weights.resize(0);
@@ -101,38 +214,14 @@ TEST(Exponents, StressCostConverges) {
       for (int i = 0; i < muscles; ++i) {
         p.pcsa[i] = pcsa(rng);
         p.max_force[i] = force(rng);
-        x.weights[i] = std::pow(p.max_force[i] / p.pcsa[i], n);  // (F/PCSA)^n a^n
       }
-      const ActivationSolution& s = solver.solve(p);
-      ASSERT_EQ(s.status, SolveStatus::optimal) << n << " " << k << ": " << s.reason;
-      EXPECT_LT(kkt_error(p.torque_per_activation, x.weights, n, s.activations, s.axis_multipliers),
-                kkt_tolerance) << n << " " << k;
+      const Eigen::VectorXd stress = p.max_force.cwiseQuotient(p.pcsa);
+      x.weights = (stress / stress.maxCoeff()).array().pow(n).matrix();
+      check(solver, x, n, k < 3 && n >= 1.5, worst);
+      if (HasFatalFailure()) return;
     }
   }
-}
-
-TEST(Exponents, NoWrongClaimAtAnyExponent) {
-  // Whatever the exponent, an optimal claim passes the KKT check, a feasible request is never
-  // called infeasible and not_converged says why. (This checks honesty, not convergence.)
-  ActivationSolver solver(axes, muscles);
-  for (double p : {4.0, 5.5, 6.0, 10.0, 50.0, 100.0}) {
-    std::mt19937 rng(static_cast<unsigned>(7 * p));
-    for (int k = 0; k < 20; ++k) {
-      const Instance x = random_instance(rng, p);
-      const ActivationSolution& s = solver.solve(x.problem);
-      EXPECT_NE(s.status, SolveStatus::infeasible) << p << " " << k;
-      if (s.status == SolveStatus::not_converged) {
-        EXPECT_FALSE(s.reason.empty());
-        continue;
-      }
-      // The multipliers of Σ (w^(1/p) a / β)^p, β = max: the test's own normalisation.
-      double beta = 0.0;
-      for (int i = 0; i < muscles; ++i) beta = std::max(beta, std::pow(x.weights[i], 1.0 / p) * s.activations[i]);
-      const Eigen::VectorXd w = x.weights / std::pow(beta, p);
-      EXPECT_LT(kkt_error(x.problem.torque_per_activation, w, p, s.activations,
-                          s.axis_multipliers / std::pow(beta, p)), kkt_tolerance) << p << " " << k;
-    }
-  }
+  worst.print("stress");
 }
 
 }  // namespace

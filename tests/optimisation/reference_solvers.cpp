@@ -84,7 +84,10 @@ class BoxNlp : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    ok_ = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+    // (a tiny step: IPOPT can improve no further, as happens for Σ a^100 at the tight
+    // complementarity tolerance set below; the tests compare what it has)
+    ok_ = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT ||
+          status == Ipopt::STOP_AT_TINY_STEP;
     if (!ok_) std::fprintf(stderr, "IPOPT status %d\n", static_cast<int>(status));
     a_ = Eigen::Map<const Eigen::VectorXd>(x, n);
   }
@@ -109,10 +112,13 @@ bool run_ipopt(BoxNlp* nlp, Eigen::VectorXd& a) {
   app->Options()->SetIntegerValue("print_level", 0);
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetNumericValue("tol", 1e-12);
-  app->Options()->SetIntegerValue("max_iter", 500);
+  app->Options()->SetIntegerValue("max_iter", 3000);
   // Σ a^1.5 has an unbounded Hessian at a = 0, where IPOPT may stall short of 1e-12.
   app->Options()->SetNumericValue("acceptable_tol", 1e-9);
   app->Options()->SetNumericValue("bound_relax_factor", 0.0);  // a^(p-1) needs a >= 0
+  // Complementarity to 1e-14 (its default, 1e-4, lets a muscle whose bound multiplier is
+  // nearly 0 sit at 1e-4 when its optimum is 0).
+  app->Options()->SetNumericValue("compl_inf_tol", 1e-14);
   if (app->Initialize() != Ipopt::Solve_Succeeded) return false;
   app->OptimizeTNLP(holder);
   a = nlp->a_;

@@ -22,19 +22,14 @@ constexpr double min_max_slack = 1e-10;
 constexpr double row_balance = 1024.0;
 // Room for the reason text, reserved once so that writing it allocates nothing.
 constexpr std::size_t reason_capacity = 400;
+// Margins δ (fractions of each bound) of the barrier method's strictly interior start, tried
+// in turn: the wider one first, a start well inside the box.
+constexpr double interior_margins[] = {1e-3, 1e-9};
 
 double weight(const ActivationProblem& problem, Eigen::Index i) {
   return problem.weights.size() ? problem.weights[i] : 1.0;
 }
 
-const char* to_string(DualStatus s) {
-  switch (s) {
-    case DualStatus::converged: return "converged";
-    case DualStatus::infeasible: return "found the request infeasible";
-    case DualStatus::stalled: return "stalled";
-  }
-  return "?";
-}
 }  // namespace
 
 const char* to_string(SolveStatus status) {
@@ -125,7 +120,7 @@ std::string validate(const ActivationProblem& problem) {
 }
 
 ActivationSolver::ActivationSolver(int axes, int muscles)
-    : axes_(axes), muscles_(muscles), newton_(axes, muscles), primal_(axes, muscles),
+    : axes_(axes), muscles_(muscles), newton_(axes, muscles), primal_(axes, muscles), barrier_(axes, muscles),
       linear_lp_(axes, muscles), min_max_lp_(axes + muscles, 2 * muscles + 1),
       min_max_e_(Eigen::MatrixXd::Zero(axes + muscles, 2 * muscles + 1)), scaled_(axes, muscles),
       min_max_b_(Eigen::VectorXd::Zero(axes + muscles)), min_max_duals_(axes + muscles),
@@ -133,15 +128,17 @@ ActivationSolver::ActivationSolver(int axes, int muscles)
       min_max_upper_(2 * muscles + 1), kappa_(muscles), row_(axes), b_(axes), h_(muscles),
       y_(muscles), torque_units_(Eigen::VectorXd::Ones(axes)), mu_(Eigen::VectorXd::Zero(axes)), nu_(Eigen::VectorXd::Zero(axes)), ray_(axes),
       residual_(axes), ones_(Eigen::VectorXd::Ones(muscles)), zeros_(Eigen::VectorXd::Zero(muscles)),
-      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles) {
+      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles), shrunk_b_(axes), shrunk_h_(muscles) {
   solution_.activations = Eigen::VectorXd::Zero(muscles);
   solution_.torque_residual = Eigen::VectorXd::Zero(axes);
   solution_.axis_multipliers = Eigen::VectorXd::Zero(axes);
+  solution_.scaled_multipliers = Eigen::VectorXd::Zero(axes);
   solution_.nearest_torques = Eigen::VectorXd::Zero(axes);
   solution_.failing_axes.reserve(axes);
   solution_.reason.reserve(reason_capacity);
   newton_.torque_units = &torque_units_;
   primal_.torque_units = &torque_units_;
+  barrier_.torque_units = &torque_units_;
 }
 
 void ActivationSolver::set_reason(const char* format, ...) {
@@ -162,6 +159,8 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
   solution_.check = SolveCheck{};
   solution_.nearest_torques = problem.torques;
   solution_.axis_multipliers.setZero();
+  solution_.scaled_multipliers.setZero();
+  solution_.cost_log_scale = 0.0;
   solution_.iterations = 0;
   solution_.status = SolveStatus::not_converged;
   double p = 2.0, log_scale = 0.0;
@@ -233,52 +232,104 @@ bool ActivationSolver::check_power(const ActivationProblem& problem, double p, d
   const ClaimTolerances& t = settings.tolerances;
   if (!(c.torque <= t.torque && c.bounds <= 0.0 && c.optimality <= t.kkt)) return false;
   solution_.status = SolveStatus::optimal;
-  // λ of the cost itself: exp(log_scale) β^p ν.
+  // λ of the cost itself: exp(log_scale) β^p ν; of the cost over its largest term
+  // exp(log_scale) β'^p, β' = max κ a: (β / β')^p ν.
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < muscles_; ++i) largest = std::max(largest, kappa_[i] * solution_.activations[i]);
   solution_.axis_multipliers = std::exp(log_scale + p * std::log(beta)) * nu_;
+  if (largest > 0.0) {
+    solution_.cost_log_scale = log_scale + p * std::log(largest);
+    solution_.scaled_multipliers = std::exp(p * (std::log(beta) - std::log(largest))) * nu_;
+  } else {
+    solution_.cost_log_scale = -std::numeric_limits<double>::infinity();
+    solution_.scaled_multipliers.setZero();
+  }
   return true;
 }
 
 void ActivationSolver::solve_power(const ActivationProblem& problem, double p, double log_scale) {
-  // The dual first: for p up to dual_exponent_limit at p itself (usually the answer, in a step
-  // or two from the warm start), beyond it at p = 2 as the start of the primal method.
+  // The dual for p up to dual_exponent_limit (usually the answer, in a step or two from the
+  // warm start); the barrier method beyond it, or when the dual's answer fails its check.
   scale(problem, upper_);
-  const double p_dual = p > settings.dual_exponent_limit ? 2.0 : p;
-  const bool warm = warm_exponent_ == p_dual;
-  if (warm) mu_ = nu_.cwiseQuotient(row_);  // ν = diag(row) μ
-  const DualStatus status = newton_.solve(*matrix_, b_, p_dual, h_, warm, mu_, y_);
-  solution_.iterations = newton_.iterations();
-  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
-  nu_ = row_.cwiseProduct(mu_);
-  if (status == DualStatus::infeasible) {
-    warm_exponent_ = 0.0;
-    ray_ = nu_;
-    report_unsolved(problem, "the dual Newton method found the request infeasible", &ray_);
-    return;
+  if (p <= settings.dual_exponent_limit) {
+    const bool warm = warm_exponent_ == p;
+    if (warm) mu_ = nu_.cwiseQuotient(row_);  // ν = diag(row) μ
+    const DualStatus status = newton_.solve(*matrix_, b_, p, h_, warm, mu_, y_);
+    solution_.iterations = newton_.iterations();
+    solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+    nu_ = row_.cwiseProduct(mu_);
+    if (status == DualStatus::infeasible) {
+      warm_exponent_ = 0.0;
+      ray_ = nu_;
+      report_unsolved(problem, "the dual Newton method found the request infeasible", &ray_);
+      return;
+    }
+    warm_exponent_ = status == DualStatus::converged ? p : 0.0;
+    if (check_power(problem, p, log_scale, 1.0)) return;
+    // What the dual cannot represent (a tiny activation behind a huge moment arm): the primal
+    // active-set Newton method from the dual's answer, which is nearly right.
+    if (solve_primal(problem, p, log_scale)) return;
   }
-  warm_exponent_ = status == DualStatus::converged ? p_dual : 0.0;
-  if (p_dual == p && check_power(problem, p, log_scale, 1.0)) return;
-  solve_primal(problem, p, log_scale);
+  solve_barrier(problem, p, log_scale);
 }
 
-void ActivationSolver::solve_primal(const ActivationProblem& problem, double p, double log_scale) {
+bool ActivationSolver::solve_primal(const ActivationProblem& problem, double p, double log_scale) {
   // From the dual's answer y_ (in the units of scale()), in units where the largest activation
   // is about 1 so that y^p neither under- nor overflows: y = κ a / β, M y = b / β.
   double beta = y_.maxCoeff();
   if (!(beta > 0.0)) beta = 1.0;
   y_ /= beta;
-  b_ /= beta;
-  h_ /= beta;
-  const PrimalStatus status = primal_.solve(*matrix_, b_, p, h_, y_, mu_);
+  shrunk_b_ = b_ / beta;
+  shrunk_h_ = h_ / beta;
+  primal_.solve(*matrix_, shrunk_b_, p, shrunk_h_, y_, mu_);
   solution_.iterations += primal_.iterations();
   solution_.activations = (beta * y_).cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
   nu_ = row_.cwiseProduct(mu_) / beta;  // ν of Σ (κ a / β)^p
-  if (check_power(problem, p, log_scale, beta)) return;
-  warm_exponent_ = 0.0;
+  return check_power(problem, p, log_scale, beta);
+}
+
+
+void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p, double log_scale) {
+  // A strictly interior start: the Σ y² answer on the box shrunk by δ on both sides,
+  // y = δ h + y', M y' = b - δ M h, 0 <= y' <= (1 - 2δ) h.
+  DualStatus start = DualStatus::stalled;
+  for (double delta : interior_margins) {
+    shrunk_b_ = b_;
+    shrunk_b_.noalias() -= *matrix_ * (delta * h_);
+    shrunk_h_ = (1.0 - 2.0 * delta) * h_;
+    start = newton_.solve(*matrix_, shrunk_b_, 2.0, shrunk_h_, false, mu_, y_);
+    solution_.iterations += newton_.iterations();
+    if (start == DualStatus::converged) {
+      y_ += delta * h_;
+      break;
+    }
+  }
+  warm_exponent_ = 0.0;  // mu_ is about to hold the barrier method's multipliers
+  if (start != DualStatus::converged) {
+    // None with a margin (e.g. a 1e15 moment arm that needs an activation of 1e-16): the
+    // Σ y² answer on the whole box moved just inside it, off M y = b; the barrier method's
+    // first steps restore the torques.
+    const DualStatus full = newton_.solve(*matrix_, b_, 2.0, h_, false, mu_, y_);
+    solution_.iterations += newton_.iterations();
+    if (full == DualStatus::infeasible) {
+      solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+      ray_ = row_.cwiseProduct(mu_);
+      report_unsolved(problem, "the Σ a² Newton method (the barrier method's start) found the request infeasible",
+                      &ray_);
+      return;
+    }
+    y_ = (1.0 - interior_margins[0]) * y_ + (0.5 * interior_margins[0]) * h_;
+  }
+  const BarrierStatus status = barrier_.solve(*matrix_, b_, p, h_, y_, mu_);
+  solution_.iterations += barrier_.iterations();
+  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+  nu_ = row_.cwiseProduct(mu_);  // ν of Σ (κ a / β)^p
+  if (check_power(problem, p, log_scale, barrier_.beta())) return;
   char why[220];
   std::snprintf(why, sizeof why,
-                "the primal Newton method %s after %d iterations with torque residual %.2g and KKT "
+                "the barrier method %s after %d Newton steps with torque residual %.2g and KKT "
                 "residual %.2g (tolerances %.0e, %.0e)",
-                status == PrimalStatus::converged ? "converged" : "stalled", primal_.iterations(),
+                status == BarrierStatus::converged ? "converged" : "stalled", barrier_.iterations(),
                 solution_.check.torque, solution_.check.optimality, settings.tolerances.torque,
                 settings.tolerances.kkt);
   report_unsolved(problem, why, nullptr);

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "sinew/optimisation/barrier_method.hpp"
 #include "sinew/optimisation/certificates.hpp"
 #include "sinew/optimisation/dense_lp.hpp"
 #include "sinew/optimisation/dual_newton.hpp"
@@ -39,7 +40,7 @@ struct ActivationSolverSettings {
   // than this, relative to the torque scale max_j (|τ_j| + Σ_i |A_ji| a_i).
   double failing_axis_tolerance = 1e-6;
   // Exponents up to this are solved on the dual (fast, warm-started); above it, or when the
-  // dual's answer fails its check, by the primal Newton method (primal_newton.hpp).
+  // dual's answer fails its check, by the barrier method (barrier_method.hpp).
   double dual_exponent_limit = 3.0;
   ClaimTolerances tolerances;
 };
@@ -56,11 +57,13 @@ class ActivationSolver {
   void reset_warm_start() { warm_exponent_ = 0.0; }
 
   DualNewtonSettings& newton_settings() { return newton_.settings; }
+  BarrierMethod& barrier_method() { return barrier_; }
   ActivationSolverSettings settings;
 
  private:
   void solve_power(const ActivationProblem& problem, double p, double log_scale);
-  void solve_primal(const ActivationProblem& problem, double p, double log_scale);
+  bool solve_primal(const ActivationProblem& problem, double p, double log_scale);
+  void solve_barrier(const ActivationProblem& problem, double p, double log_scale);
   void solve_linear(const ActivationProblem& problem, double log_scale);
   void solve_min_max(const ActivationProblem& problem);
   // M = diag(row) A diag(1/κ), b = row τ, h = κ upper: the dual's and primal's scaled units.
@@ -75,12 +78,13 @@ class ActivationSolver {
   int axes_, muscles_;
   DualNewton newton_;
   PrimalNewton primal_;
+  BarrierMethod barrier_;
   DenseLp linear_lp_;   // Σ κ a (p = 1)
   DenseLp min_max_lp_;  // rows: A a = τ, w_i a_i - t + s_i = 0; cols: a, t, s
   Eigen::MatrixXd min_max_e_, scaled_;
   Eigen::VectorXd min_max_b_, min_max_duals_, min_max_c_, min_max_lower_, min_max_upper_;
   Eigen::VectorXd kappa_, row_, b_, h_, y_, torque_units_, mu_, nu_, ray_, residual_;
-  Eigen::VectorXd ones_, zeros_, upper_, nearest_a_;
+  Eigen::VectorXd ones_, zeros_, upper_, nearest_a_, shrunk_b_, shrunk_h_;
   const Eigen::MatrixXd* matrix_ = nullptr;  // M: the problem's A or scaled_
   double warm_exponent_ = 0.0;  // the exponent nu_ belongs to (0: no warm start)
   ActivationSolution solution_;

@@ -53,6 +53,11 @@ struct ActivationSolution {
   Eigen::VectorXd torque_residual;   // [axes] N·m, A a - τ
   Eigen::VectorXd axis_multipliers;  // [axes] λ of A a = τ (cost units per N·m; may over- or
                                      // underflow for extreme exponents, e.g. stress with n = 100)
+  // Power costs: the same multipliers for the cost divided by its largest term at the
+  // activations, max_i w_i a_i^p (finite for every exponent):
+  // axis_multipliers = exp(cost_log_scale) scaled_multipliers.
+  Eigen::VectorXd scaled_multipliers;  // [axes]
+  double cost_log_scale = 0.0;         // log max_i w_i a_i^p
   double objective = 0.0;            // the chosen cost at the activations (may overflow to inf,
                                      // e.g. stress in Pa^n with n = 100)
   int iterations = 0;
