@@ -66,8 +66,12 @@ bool power_form(const ActivationProblem& problem, Eigen::VectorXd& kappa, double
   }
   // w a^p = (w^(1/p) a)^p; stress: w (a F_max / PCSA)^n = (w^(1/n) (F_max/PCSA) a)^n
   // (Crowninshield & Brand 1981).
+  // (unweighted costs, the frame-loop case, need no pow per muscle)
+  const bool unweighted = problem.weights.size() == 0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    kappa[i] = std::pow(weight(problem, i), 1.0 / p);
+    kappa[i] = unweighted   ? 1.0
+             : p == 2.0     ? std::sqrt(weight(problem, i))
+                            : std::pow(weight(problem, i), 1.0 / p);
     if (problem.cost == Cost::stress)
       kappa[i] *= problem.max_force.size() ? problem.max_force[i] / problem.pcsa[i] : specific_tension;
   }

@@ -47,7 +47,7 @@ class BarrierMethod {
 
   int iterations() const { return iterations_; }
   double beta() const { return beta_; }  // the unit of y the cost was normalised by
-  int max_iterations = 3000;
+  int max_iterations = 400;
   // Converged when every muscle's relative complementarity and every axis's relative torque
   // residual is below this: well inside the 1e-9 of the claim check.
   double tolerance = 1e-11;
