@@ -99,6 +99,32 @@ TEST(MomentArms, DistalBodies) {
   EXPECT_TRUE(is_distal(model, uh, model.body_index("radius")));
 }
 
+TEST(MomentArms, ExactlyZeroAboutJointsALineDoesNotCross) {
+  // A line wholly on bodies distal to a joint (e.g. the brachialis, humerus to ulna, about SC
+  // and GH) has no moment arm about it: exactly 0, not the rounding of a cancelling sum, which
+  // a solver would take for a 1e-17 m lever. Over random postures.
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  std::mt19937 rng(17);
+  int checked = 0;
+  for (int k = 0; k < 50; ++k) {
+    if (!random_posture(model, data, rng)) continue;
+    for (std::size_t l = 0; l < model.lines.size(); ++l) {
+      const LineState& line = data.lines[l];
+      for (std::size_t c = 0; c < model.coordinates.size(); ++c) {
+        const int joint = model.coordinates[c].joint;
+        bool all_distal = !line.contacts.empty();
+        for (const LineContact& contact : line.contacts) all_distal = all_distal && is_distal(model, joint, contact.body);
+        if (!all_distal) continue;
+        EXPECT_EQ(data.moment_arms(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(l)), 0.0)
+            << model.lines[l].name << " about " << model.coordinates[c].name;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
 TEST(MomentArms, EqualMinusLengthDerivative) {
   const Model model = load_default_model();
   Data data = make_data(model), probe = make_data(model);

@@ -17,6 +17,19 @@ bool is_distal(const Model& model, int joint, int body) {
   return false;
 }
 
+namespace {
+// Bodies deeper than this below the root are not looked for in a line's ancestor chain (their
+// moment arms keep the subtree sum, rounding included).
+constexpr int max_chain = 64;
+
+// Whether `ancestor` is `body` or above it in the tree.
+bool is_ancestor_or_self(const Model& model, int ancestor, int body) {
+  for (int b = body; b >= 0; b = model.bodies[b].parent)
+    if (b == ancestor) return true;
+  return false;
+}
+}  // namespace
+
 void compute_moment_arms(const Model& model, Data& data) {
   // SPEC §3: the moment arm about q_c is the power of a unit tension on the bodies distal to
   // c's joint per unit rate of q_c, r = Σ_k f_k · (ω_c × p_k + v_c) over the contacts k on
@@ -43,10 +56,22 @@ void compute_moment_arms(const Model& model, Data& data) {
       force[parent] += force[b];
       moment[parent] += moment[b];
     }
+    // A line wholly distal to a joint (every contact in the child's subtree) does not cross it:
+    // its pulls are internal to that subtree and their power is zero exactly, not the rounding
+    // of a cancelling sum (which a solver would read as a 1e-17 m moment arm). That holds when
+    // the child is an ancestor (or self) of the contacts' lowest common ancestor: its chain.
+    int chain[max_chain];
+    int chain_size = 0;
+    const std::vector<LineContact>& contacts = data.lines[l].contacts;
+    int common = contacts.empty() ? -1 : contacts.front().body;
+    for (const LineContact& k : contacts)
+      while (common >= 0 && k.body >= 0 && !is_ancestor_or_self(model, common, k.body)) common = model.bodies[common].parent;
+    for (int b = common; b >= 0 && chain_size < max_chain; b = model.bodies[b].parent) chain[chain_size++] = b;
     for (int c = 0; c < nq; ++c) {
       const int child = model.joints[model.coordinates[c].joint].child;
       const Twist& motion = data.coordinate_motion[c];
-      data.moment_arms(c, l) = motion.angular.dot(moment[child]) + motion.linear.dot(force[child]);
+      const bool internal = std::find(chain, chain + chain_size, child) != chain + chain_size;
+      data.moment_arms(c, l) = internal ? 0.0 : motion.angular.dot(moment[child]) + motion.linear.dot(force[child]);
     }
     for (const LineContact& k : data.lines[l].contacts)  // OpenSim's MovingPathPoint: its own motion
       if (k.moving_coordinate >= 0) data.moment_arms(k.moving_coordinate, l) += k.force.dot(k.moving_velocity);
