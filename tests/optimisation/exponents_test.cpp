@@ -9,6 +9,9 @@
 #include <random>
 
 #include "reference_solvers.hpp"
+#include "sinew/evaluate.hpp"
+#include "sinew/model/load_model.hpp"
+#include "sinew/optimisation/model_problem.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
 
 namespace sinew {
@@ -179,6 +182,40 @@ TEST(Exponents, ConvergeAndAgreeWithIpopt) {
     }
     worst.print(barrier_only ? "barrier method alone" : "default route");
     EXPECT_EQ(worst.instances, 40 * static_cast<int>(std::size(exponents)));
+  }
+}
+
+TEST(Exponents, DefaultModelElbowFlexion) {
+  // The default model, elbow at 90°, 10 N·m of flexion, every axis of the seed constrained: the
+  // shoulder-girdle muscles act about SC alone and, with no SC torque asked for, their optimum
+  // is 0 with a vanishing multiplier (the case the barrier method alone cannot finish).
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  data.q[model.coordinate_index("UH")] = M_PI / 2.0;
+  evaluate(model, data);
+  const std::vector<int> axes_used = default_constrained_axes(model);
+  ActivationProblem problem;
+  make_activation_problem(model, static_cast<int>(axes_used.size()), problem);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
+  tau[model.coordinate_index("UH")] = 10.0;
+  fill_activation_problem(model, data, axes_used, tau, problem);
+  const Eigen::Index n = problem.torque_per_activation.cols();
+  ActivationSolver solver(static_cast<int>(axes_used.size()), static_cast<int>(n));
+  for (Cost cost : {Cost::sum_power, Cost::stress}) {
+    for (double p : {1.5, 2.0, 3.0, 4.0, 5.5, 6.0, 10.0}) {
+      problem.cost = cost;
+      problem.exponent = p;
+      const ActivationSolution& s = solver.solve(problem);
+      ASSERT_EQ(s.status, SolveStatus::optimal) << p << ": " << s.reason;
+      // The test's own check, with the cost over its largest term: w_i = (κ_i a_i / β)^p / a_i^p.
+      Eigen::VectorXd kappa = Eigen::VectorXd::Ones(n);
+      if (cost == Cost::stress) kappa = problem.max_force.cwiseQuotient(problem.pcsa);
+      double beta = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) beta = std::max(beta, kappa[i] * s.activations[i]);
+      const Eigen::VectorXd w = (kappa / beta).array().pow(p).matrix();
+      EXPECT_LT(torque_error(problem.torque_per_activation, problem.torques, s.activations), kkt_tolerance) << p;
+      EXPECT_LT(kkt_error(problem.torque_per_activation, w, p, s.activations, s.scaled_multipliers), kkt_tolerance) << p;
+    }
   }
 }
 

@@ -25,6 +25,9 @@ constexpr std::size_t reason_capacity = 400;
 // Margins δ (fractions of each bound) of the barrier method's strictly interior start, tried
 // in turn: the wider one first, a start well inside the box.
 constexpr double interior_margins[] = {1e-3, 1e-9};
+// From an unfinished barrier point, activations below these fractions of the largest (or this
+// close to their upper bound, relative) start the primal active-set method at the bound.
+constexpr double crossover_snaps[] = {1e-6, 1e-4, 1e-2};
 
 double weight(const ActivationProblem& problem, Eigen::Index i) {
   return problem.weights.size() ? problem.weights[i] : 1.0;
@@ -132,7 +135,7 @@ ActivationSolver::ActivationSolver(int axes, int muscles)
       min_max_upper_(2 * muscles + 1), kappa_(muscles), row_(axes), b_(axes), h_(muscles),
       y_(muscles), torque_units_(Eigen::VectorXd::Ones(axes)), mu_(Eigen::VectorXd::Zero(axes)), nu_(Eigen::VectorXd::Zero(axes)), ray_(axes),
       residual_(axes), ones_(Eigen::VectorXd::Ones(muscles)), zeros_(Eigen::VectorXd::Zero(muscles)),
-      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles), shrunk_b_(axes), shrunk_h_(muscles) {
+      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles), shrunk_b_(axes), shrunk_h_(muscles), barrier_point_(muscles) {
   solution_.activations = Eigen::VectorXd::Zero(muscles);
   solution_.torque_residual = Eigen::VectorXd::Zero(axes);
   solution_.axis_multipliers = Eigen::VectorXd::Zero(axes);
@@ -329,14 +332,44 @@ void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p,
   solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
   nu_ = row_.cwiseProduct(mu_);  // ν of Σ (κ a / β)^p
   if (check_power(problem, p, log_scale, barrier_.beta())) return;
+  if (cross_over(problem, p, log_scale)) return;
   char why[220];
   std::snprintf(why, sizeof why,
-                "the barrier method %s after %d Newton steps with torque residual %.2g and KKT "
-                "residual %.2g (tolerances %.0e, %.0e)",
+                "the barrier method %s after %d Newton steps, then the active-set finish left "
+                "torque residual %.2g and KKT residual %.2g (tolerances %.0e, %.0e)",
                 status == BarrierStatus::converged ? "converged" : "stalled", barrier_.iterations(),
                 solution_.check.torque, solution_.check.optimality, settings.tolerances.torque,
                 settings.tolerances.kkt);
   report_unsolved(problem, why, nullptr);
+}
+
+bool ActivationSolver::cross_over(const ActivationProblem& problem, double p, double log_scale) {
+  // A muscle whose optimum is 0 with a vanishing bound multiplier (the shoulder girdle's, whose
+  // muscles can only cancel each other about SC when SC is asked for no torque) approaches its
+  // bound only as τ^(1/p) on the central path: for p = 6 it stalls at 1e-4 of the largest
+  // activation. The barrier's point names the face instead, and the primal active-set method
+  // finishes on it: activations below a fraction of the largest start at 0, from the smallest
+  // fraction up, each face checked; then the active-set method from the first, free to release
+  // bounds.
+  const double largest = y_.maxCoeff();
+  barrier_point_ = y_;
+  primal_.release_bounds = false;
+  bool solved = false;
+  for (double snap : crossover_snaps) {
+    for (Eigen::Index i = 0; i < muscles_; ++i) {
+      y_[i] = barrier_point_[i];
+      if (y_[i] <= snap * largest) y_[i] = 0.0;
+      else if (h_[i] - y_[i] <= snap * h_[i]) y_[i] = h_[i];
+    }
+    if ((solved = solve_primal(problem, p, log_scale))) break;
+  }
+  primal_.release_bounds = true;
+  if (!solved) {
+    for (Eigen::Index i = 0; i < muscles_; ++i)
+      y_[i] = barrier_point_[i] <= crossover_snaps[0] * largest ? 0.0 : barrier_point_[i];
+    solved = solve_primal(problem, p, log_scale);
+  }
+  return solved;
 }
 
 void ActivationSolver::solve_linear(const ActivationProblem& problem, double log_scale) {

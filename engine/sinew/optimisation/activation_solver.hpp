@@ -64,6 +64,8 @@ class ActivationSolver {
   void solve_power(const ActivationProblem& problem, double p, double log_scale);
   bool solve_primal(const ActivationProblem& problem, double p, double log_scale);
   void solve_barrier(const ActivationProblem& problem, double p, double log_scale);
+  // From an unfinished barrier point (y_, mu_): the primal method on the faces it suggests.
+  bool cross_over(const ActivationProblem& problem, double p, double log_scale);
   void solve_linear(const ActivationProblem& problem, double log_scale);
   void solve_min_max(const ActivationProblem& problem);
   // M = diag(row) A diag(1/κ), b = row τ, h = κ upper: the dual's and primal's scaled units.
@@ -84,7 +86,7 @@ class ActivationSolver {
   Eigen::MatrixXd min_max_e_, scaled_;
   Eigen::VectorXd min_max_b_, min_max_duals_, min_max_c_, min_max_lower_, min_max_upper_;
   Eigen::VectorXd kappa_, row_, b_, h_, y_, torque_units_, mu_, nu_, ray_, residual_;
-  Eigen::VectorXd ones_, zeros_, upper_, nearest_a_, shrunk_b_, shrunk_h_;
+  Eigen::VectorXd ones_, zeros_, upper_, nearest_a_, shrunk_b_, shrunk_h_, barrier_point_;
   const Eigen::MatrixXd* matrix_ = nullptr;  // M: the problem's A or scaled_
   double warm_exponent_ = 0.0;  // the exponent nu_ belongs to (0: no warm start)
   ActivationSolution solution_;

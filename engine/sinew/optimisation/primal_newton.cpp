@@ -237,6 +237,7 @@ PrimalStatus PrimalNewton::solve(const Eigen::MatrixXd& M, const Eigen::VectorXd
       best_torque_error = std::numeric_limits<double>::infinity();
     }
     if (stationary && torques_met) {
+      if (!release_bounds) release = -1;
       if (release < 0) return held < 0 ? PrimalStatus::converged : PrimalStatus::stalled;
       bound_[static_cast<std::size_t>(release)] = 0;
       released = release;

@@ -41,6 +41,9 @@ class PrimalNewton {
 
   int iterations() const { return iterations_; }
   int max_iterations = 400;
+  // false: stay on the start's face (bounds are still added when a step hits one); the caller
+  // checks the signs of the bound multipliers itself.
+  bool release_bounds = true;
   // [rows] or null: N·m per unit of each scaled row (as DualNewton::torque_units).
   const Eigen::VectorXd* torque_units = nullptr;
 
