@@ -178,8 +178,12 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
   } else {
     solve_power(problem, p, log_scale);
   }
-  solution_.torque_residual.noalias() = A * solution_.activations;
-  solution_.torque_residual -= problem.torques;
+  if (solution_.status == SolveStatus::optimal && problem.cost != Cost::min_max) {
+    solution_.torque_residual = residual_;  // A a - τ at these activations, from the check
+  } else {
+    solution_.torque_residual.noalias() = A * solution_.activations;
+    solution_.torque_residual -= problem.torques;
+  }
   solution_.objective = 0.0;
   if (solution_.status == SolveStatus::optimal) {
     if (problem.cost == Cost::min_max) {
@@ -209,7 +213,10 @@ void ActivationSolver::scale(const ActivationProblem& problem, const Eigen::Vect
   const bool unweighted = (kappa_.array() == 1.0).all();
   double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
   b_.setZero();  // Σ_i (A_ji / κ_i)², column by column (vectorised)
-  for (Eigen::Index i = 0; i < muscles_; ++i) b_.noalias() += A.col(i).cwiseAbs2() / (kappa_[i] * kappa_[i]);
+  if (unweighted)
+    for (Eigen::Index i = 0; i < muscles_; ++i) b_.noalias() += A.col(i).cwiseAbs2();
+  else
+    for (Eigen::Index i = 0; i < muscles_; ++i) b_.noalias() += A.col(i).cwiseAbs2() / (kappa_[i] * kappa_[i]);
   for (Eigen::Index j = 0; j < axes_; ++j) {
     row_[j] = inverse_power_of_two(std::sqrt(0.5 * b_[j]));
     smallest = std::min(smallest, row_[j]);

@@ -164,10 +164,13 @@ LpStatus DenseLp::solve(const Eigen::Ref<const Eigen::MatrixXd>& E,
   iterations_ = 0;
   check_ = LpCheck{};
   // Scaled units: Ê = diag(row) E diag(col), b̂ = row b, x = col x̂, ĉ = col c · cost factor.
-  cost_in_.head(cols_) = c;
-  double cost_factor = 1.0;
-  ruiz_equilibrate(E, equilibration_sweeps, row_scale_.head(rows_), col_scale_.head(cols_), &cost_in_,
-                   &cost_factor);
+  if (!keep_scaling) {
+    cost_in_.head(cols_) = c;
+    ruiz_equilibrate(E, equilibration_sweeps, row_scale_.head(rows_), col_scale_.head(cols_), &cost_in_,
+                     &cost_factor_);
+  }
+  keep_scaling = false;
+  const double cost_factor = cost_factor_;
   for (int j = 0; j < cols_; ++j)
     e_.col(j).head(rows_) = row_scale_.head(rows_).cwiseProduct(E.col(j)) * col_scale_[j];
   b_.head(rows_) = row_scale_.head(rows_).cwiseProduct(b);

@@ -54,6 +54,9 @@ class DenseLp {
   int iterations() const { return iterations_; }
   int max_iterations = 5000;
   ClaimTolerances tolerances;
+  // true: the next solve keeps the last solve's equilibration. Only for the same E and the same
+  // |c| (e.g. the min after the max of one objective); it changes no check, only the units.
+  bool keep_scaling = false;
 
  private:
   LpStatus run();
@@ -76,7 +79,7 @@ class DenseLp {
   Eigen::VectorXd lower_, upper_, cost_, reduced_, reduced_scale_;
   // Scaled units: Ê = diag(row) E diag(col), x = col x̂, c normalised by cost_scale_.
   Eigen::VectorXd row_scale_, col_scale_, solution_, duals_, check_residual_, cost_in_;
-  double cost_scale_ = 1.0;
+  double cost_scale_ = 1.0, cost_factor_ = 1.0;
   LpCheck check_;
   std::vector<int> basis_;     // [rows] column basic in each row
   std::vector<char> is_basic_;

@@ -39,6 +39,7 @@ const std::vector<AxisRange>& FeasibleRanges::compute(const Eigen::MatrixXd& A,
     range.max = A.row(k).dot(lp_.x());
     cost_ = -cost_;  // minimise
     start_ = upper_ - start_;
+    lp_.keep_scaling = true;  // the same rows and |cost|
     status = lp_.solve(others_, others_tau_, cost_, lower_, upper_, &start_);
     iterations_ += lp_.iterations();
     range.min = A.row(k).dot(lp_.x());

@@ -1,16 +1,29 @@
 #include "sinew/optimisation/scaling.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace sinew {
 
 double inverse_power_of_two(double x) {
   if (!(x > 0.0) || !std::isfinite(x)) return 1.0;
-  int exponent = 0;
-  const double mantissa = std::frexp(x, &exponent);  // x = mantissa 2^exponent, mantissa in [0.5, 1)
-  if (mantissa < M_SQRT1_2) --exponent;              // nearer the lower power
-  return std::ldexp(1.0, -exponent);
+  // From the bits of the IEEE 754 double (no frexp/ldexp calls: this runs per row and column of
+  // every solve): x = m 2^e, m in [1, 2); 2^-e, or 2^-(e+1) when m >= √2 (nearer the upper power).
+  const auto bits = std::bit_cast<std::uint64_t>(x);
+  int exponent = static_cast<int>((bits >> 52) & 0x7ff);
+  if (exponent == 0) {  // subnormal: the slow route
+    int e = 0;
+    const double mantissa = std::frexp(x, &e);  // x = mantissa 2^e, mantissa in [0.5, 1)
+    if (mantissa < M_SQRT1_2) --e;
+    return std::ldexp(1.0, -e);
+  }
+  exponent -= 1023;
+  constexpr std::uint64_t sqrt2_mantissa = 0x6a09e667f3bcdULL;  // the fraction bits of √2
+  if ((bits & 0xfffffffffffffULL) >= sqrt2_mantissa) ++exponent;
+  if (-exponent < -1022 || -exponent > 1023) return std::ldexp(1.0, -exponent);
+  return std::bit_cast<double>(static_cast<std::uint64_t>(1023 - exponent) << 52);
 }
 
 void ruiz_equilibrate(const Eigen::Ref<const Eigen::MatrixXd>& E, int sweeps,
