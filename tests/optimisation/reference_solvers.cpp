@@ -20,10 +20,15 @@ class BoxNlp : public Ipopt::TNLP {
   BoxNlp(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau, const Eigen::VectorXd& v, double p,
          const Eigen::VectorXd& upper, bool least_squares)
       : A_(A), tau_(tau), v_(v), p_(p), upper_(upper), ls_(least_squares), a_(A.cols()) {}
+  // Adds the rows G a <= g after A a = τ.
+  void set_inequalities(const Eigen::MatrixXd& G, const Eigen::VectorXd& g) {
+    G_ = &G;
+    g_ = &g;
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = static_cast<Index>(A_.cols());
-    m = ls_ ? 0 : static_cast<Index>(A_.rows());
+    m = ls_ ? 0 : static_cast<Index>(A_.rows() + (G_ ? G_->rows() : 0));
     nnz_jac = m * n;
     nnz_h = ls_ ? n * (n + 1) / 2 : n;
     style = C_STYLE;
@@ -31,7 +36,11 @@ class BoxNlp : public Ipopt::TNLP {
   }
   bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override {
     for (Index i = 0; i < n; ++i) { xl[i] = 0.0; xu[i] = upper_[i]; }
-    for (Index j = 0; j < m; ++j) gl[j] = gu[j] = tau_[j];
+    const Index equalities = static_cast<Index>(A_.rows());
+    for (Index j = 0; j < m; ++j) {
+      gl[j] = j < equalities ? tau_[j] : -1e19;  // (IPOPT's minus infinity)
+      gu[j] = j < equalities ? tau_[j] : (*g_)[j - equalities];
+    }
     return true;
   }
   bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
@@ -52,14 +61,17 @@ class BoxNlp : public Ipopt::TNLP {
     return true;
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
-    Eigen::Map<Eigen::VectorXd>(g, m) = A_ * Eigen::Map<const Eigen::VectorXd>(x, n);
+    const Eigen::Map<const Eigen::VectorXd> a(x, n);
+    Eigen::Map<Eigen::VectorXd>(g, A_.rows()) = A_ * a;
+    if (G_) Eigen::Map<Eigen::VectorXd>(g + A_.rows(), G_->rows()) = *G_ * a;
+    (void)m;
     return true;
   }
   bool eval_jac_g(Index n, const Number*, bool, Index m, Index, Index* row, Index* col,
                   Number* values) override {
     for (Index j = 0, k = 0; j < m; ++j)
       for (Index i = 0; i < n; ++i, ++k) {
-        if (values) values[k] = A_(j, i);
+        if (values) values[k] = j < A_.rows() ? A_(j, i) : (*G_)(j - A_.rows(), i);
         else { row[k] = j; col[k] = i; }
       }
     return true;
@@ -101,6 +113,8 @@ class BoxNlp : public Ipopt::TNLP {
   double p_;
   const Eigen::VectorXd& upper_;
   bool ls_;
+  const Eigen::MatrixXd* G_ = nullptr;
+  const Eigen::VectorXd* g_ = nullptr;
 
  public:
   Eigen::VectorXd a_;
@@ -130,6 +144,14 @@ bool ipopt_power_cost(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau,
                       const Eigen::VectorXd& v, double p, const Eigen::VectorXd& upper,
                       Eigen::VectorXd& a) {
   return run_ipopt(new BoxNlp(A, tau, v, p, upper, false), a);
+}
+
+bool ipopt_power_cost(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau, const Eigen::MatrixXd& G,
+                      const Eigen::VectorXd& g, const Eigen::VectorXd& v, double p,
+                      const Eigen::VectorXd& upper, Eigen::VectorXd& a) {
+  auto* nlp = new BoxNlp(A, tau, v, p, upper, false);
+  nlp->set_inequalities(G, g);
+  return run_ipopt(nlp, a);
 }
 
 bool ipopt_least_squares(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau,

@@ -13,6 +13,11 @@ bool ipopt_power_cost(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau,
                       const Eigen::VectorXd& v, double p, const Eigen::VectorXd& upper,
                       Eigen::VectorXd& a);
 
+// The same with G a <= g as well.
+bool ipopt_power_cost(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau, const Eigen::MatrixXd& G,
+                      const Eigen::VectorXd& g, const Eigen::VectorXd& v, double p,
+                      const Eigen::VectorXd& upper, Eigen::VectorXd& a);
+
 // min |A a - τ|² over 0 <= a <= u by IPOPT (the nearest achievable torques).
 bool ipopt_least_squares(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau,
                          const Eigen::VectorXd& upper, Eigen::VectorXd& a);

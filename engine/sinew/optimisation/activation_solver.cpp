@@ -123,10 +123,14 @@ std::string validate(const ActivationProblem& problem) {
     return "exponent: must be finite and >= 1";
   if (problem.cost == Cost::stress && problem.pcsa.size() == 0)
     return "pcsa: the stress cost needs the PCSA of every muscle";
+  const Eigen::MatrixXd& G = problem.inequality_matrix;
+  if (G.rows() != 0 && G.cols() != n) return "inequality_matrix: one column per muscle expected";
+  if (problem.inequality_bounds.size() != G.rows()) return "inequality_bounds: one value per inequality expected";
+  if (!G.allFinite() || !problem.inequality_bounds.allFinite()) return "inequalities: not finite";
   return {};
 }
 
-ActivationSolver::ActivationSolver(int axes, int muscles)
+ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
     : axes_(axes), muscles_(muscles), newton_(axes, muscles), primal_(axes, muscles), barrier_(axes, muscles),
       linear_lp_(axes, muscles), min_max_lp_(axes + muscles, 2 * muscles + 1),
       min_max_e_(Eigen::MatrixXd::Zero(axes + muscles, 2 * muscles + 1)), scaled_(axes, muscles),
@@ -135,7 +139,15 @@ ActivationSolver::ActivationSolver(int axes, int muscles)
       min_max_upper_(2 * muscles + 1), kappa_(muscles), row_(axes), b_(axes), h_(muscles),
       y_(muscles), torque_units_(Eigen::VectorXd::Ones(axes)), mu_(Eigen::VectorXd::Zero(axes)), nu_(Eigen::VectorXd::Zero(axes)), ray_(axes),
       residual_(axes), ones_(Eigen::VectorXd::Ones(muscles)), zeros_(Eigen::VectorXd::Zero(muscles)),
-      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles), shrunk_b_(axes), shrunk_h_(muscles), barrier_point_(muscles) {
+      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles), shrunk_b_(axes), shrunk_h_(muscles), barrier_point_(muscles),
+      inequalities_(inequalities), stable_newton_(axes + inequalities, muscles),
+      stacked_(axes + inequalities, muscles), stacked_scaled_(axes + inequalities, muscles),
+      stacked_rhs_(axes + inequalities), stacked_b_(axes + inequalities), stacked_row_(axes + inequalities),
+      stacked_units_(axes + inequalities), stacked_mu_(Eigen::VectorXd::Zero(axes + inequalities)),
+      stacked_nu_(axes + inequalities) {
+  stable_newton_.set_equality_rows(axes);
+  stable_newton_.torque_units = &stacked_units_;
+  solution_.inequality_multipliers = Eigen::VectorXd::Zero(inequalities);
   solution_.activations = Eigen::VectorXd::Zero(muscles);
   solution_.torque_residual = Eigen::VectorXd::Zero(axes);
   solution_.axis_multipliers = Eigen::VectorXd::Zero(axes);
@@ -170,8 +182,24 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
   solution_.cost_log_scale = 0.0;
   solution_.iterations = 0;
   solution_.status = SolveStatus::not_converged;
+  solution_.inequalities_unmet = false;
+  solution_.inequality_multipliers.setZero();
+  const Eigen::Index rows = problem.inequality_matrix.rows();
+  if (rows != 0 && (rows != inequalities_ || problem.inequality_matrix.cols() != muscles_ ||
+                    problem.inequality_bounds.size() != rows))
+    throw std::invalid_argument("ActivationSolver::solve: inequality rows differ from the solver's");
   double p = 2.0, log_scale = 0.0;
-  if (!power_form(problem, kappa_, p, log_scale)) {
+  if (rows != 0) {
+    const bool dual = power_form(problem, kappa_, p, log_scale) && p > 1.0 && p <= settings.dual_exponent_limit;
+    if (dual) {
+      solve_with_inequalities(problem, p, log_scale);
+    } else {
+      solution_.activations.setZero();
+      set_reason("general inequalities (e.g. glenohumeral stability) are handled for Σ a² and power costs "
+                 "with 1 < p <= %g; this cost is not yet solved with them",
+                 settings.dual_exponent_limit);
+    }
+  } else if (!power_form(problem, kappa_, p, log_scale)) {
     solve_min_max(problem);
   } else if (p == 1.0) {
     solve_linear(problem, log_scale);

@@ -47,14 +47,16 @@ struct ActivationSolverSettings {
 
 class ActivationSolver {
  public:
-  ActivationSolver(int axes, int muscles);
+  // inequalities: the number of rows of G a <= g the problems carry (0: none; a problem must
+  // have either none or exactly this many).
+  ActivationSolver(int axes, int muscles, int inequalities = 0);
 
   // Solves (sizes must match the constructor's). Infeasible requests come back with status
   // infeasible, the failing axes, the nearest achievable torques and, in activations, the
   // box activations that produce them: never a solution.
   const ActivationSolution& solve(const ActivationProblem& problem);
   const ActivationSolution& solution() const { return solution_; }
-  void reset_warm_start() { warm_exponent_ = 0.0; }
+  void reset_warm_start() { warm_exponent_ = stable_warm_exponent_ = 0.0; }
 
   DualNewtonSettings& newton_settings() { return newton_.settings; }
   BarrierMethod& barrier_method() { return barrier_; }
@@ -76,6 +78,11 @@ class ActivationSolver {
   // the solver's own ray) checks out, else not_converged with `why` in the reason.
   void report_unsolved(const ActivationProblem& problem, const char* why, const Eigen::VectorXd* ray);
   void set_reason(const char* format, ...);
+  // With G a <= g (activation_solver_inequalities.cpp): the dual method over the stacked rows
+  // [A; G], the inequality multipliers kept of one sign; power costs with p up to
+  // dual_exponent_limit.
+  void solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale);
+  bool check_with_inequalities(const ActivationProblem& problem, double p, double log_scale);
 
   int axes_, muscles_;
   DualNewton newton_;
@@ -89,6 +96,13 @@ class ActivationSolver {
   Eigen::VectorXd ones_, zeros_, upper_, nearest_a_, shrunk_b_, shrunk_h_, barrier_point_;
   const Eigen::MatrixXd* matrix_ = nullptr;  // M: the problem's A or scaled_
   double warm_exponent_ = 0.0;  // the exponent nu_ belongs to (0: no warm start)
+  // With inequalities: [A; G] in the problem's units and scaled, their right-hand sides, row
+  // factors, multipliers (ν of the stacked rows, problem units), and their warm start.
+  int inequalities_;
+  DualNewton stable_newton_;
+  Eigen::MatrixXd stacked_, stacked_scaled_;
+  Eigen::VectorXd stacked_rhs_, stacked_b_, stacked_row_, stacked_units_, stacked_mu_, stacked_nu_;
+  double stable_warm_exponent_ = 0.0;
   ActivationSolution solution_;
 };
 

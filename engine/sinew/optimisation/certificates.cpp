@@ -86,6 +86,25 @@ double power_kkt_error(const Eigen::MatrixXd& A, const Eigen::VectorXd& kappa, d
   return worst;
 }
 
+InequalityCheck inequality_check(const Eigen::Ref<const Eigen::MatrixXd>& G,
+                                 const Eigen::Ref<const Eigen::VectorXd>& g,
+                                 const Eigen::Ref<const Eigen::VectorXd>& a,
+                                 const Eigen::Ref<const Eigen::VectorXd>& lambda) {
+  InequalityCheck out;
+  for (Eigen::Index k = 0; k < G.rows(); ++k) {
+    double row = 0.0, scale = std::abs(g[k]);
+    for (Eigen::Index i = 0; i < G.cols(); ++i) {
+      row += G(k, i) * a[i];
+      scale += std::abs(G(k, i) * a[i]);
+    }
+    const double slack = g[k] - row;
+    out.violation = std::max(out.violation, ratio(std::max(-slack, 0.0), scale));
+    if (lambda[k] < 0.0 || !std::isfinite(lambda[k])) out.complementarity = std::numeric_limits<double>::infinity();
+    else if (lambda[k] > 0.0) out.complementarity = std::max(out.complementarity, ratio(std::abs(slack), scale));
+  }
+  return out;
+}
+
 double farkas_margin(const Eigen::Ref<const Eigen::MatrixXd>& E,
                      const Eigen::Ref<const Eigen::VectorXd>& b,
                      const Eigen::Ref<const Eigen::VectorXd>& lower,

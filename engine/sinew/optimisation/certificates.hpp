@@ -51,6 +51,18 @@ double farkas_margin(const Eigen::Ref<const Eigen::MatrixXd>& E,
                      const Eigen::Ref<const Eigen::VectorXd>& upper,
                      const Eigen::Ref<const Eigen::VectorXd>& y);
 
+// Inequalities G a <= g with multipliers λ >= 0 at a: the largest violation of a row, relative
+// to max(|g_k|, Σ_i |G_ki a_i|) (what rounding the row can resolve), and the largest
+// complementarity λ_k (g_k - G_k a), relative to λ_k times the same scale.
+struct InequalityCheck {
+  double violation = 0.0;
+  double complementarity = 0.0;
+};
+InequalityCheck inequality_check(const Eigen::Ref<const Eigen::MatrixXd>& G,
+                                 const Eigen::Ref<const Eigen::VectorXd>& g,
+                                 const Eigen::Ref<const Eigen::VectorXd>& a,
+                                 const Eigen::Ref<const Eigen::VectorXd>& lambda);
+
 struct LpGap {
   double relative = 0.0;    // (cᵀx - bound) / (Σ|c_k x_k| + Σ|b_j y_j| + Σ_k |x̄_k| Σ_j |E_jk y_j|),
                             // x̄_k the bound attaining the min below

@@ -23,7 +23,7 @@ constexpr double nearest_tie_break = 1e-9;
 }  // namespace
 
 DualNewton::DualNewton(int rows, int cols)
-    : s_(cols), d_(cols), trial_mu_(rows), trial_y_(cols), grad_(rows), step_(rows),
+    : s_(cols), d_(cols), trial_mu_(rows), trial_y_(cols), grad_(rows), step_(rows), residual_trial_(rows),
       column_scale_(cols), hessian_(rows, rows), scaled_(rows, cols), ldlt_(rows) {}
 
 double DualNewton::evaluate(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,
@@ -54,12 +54,37 @@ double DualNewton::evaluate(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, 
   return g;
 }
 
+void DualNewton::project(Eigen::VectorXd& mu) const {
+  for (Eigen::Index k = equalities_; k < mu.size(); ++k) mu[k] = std::min(mu[k], 0.0);
+}
+
+double DualNewton::projected_norm2(const Eigen::VectorXd& r, const Eigen::VectorXd& mu) const {
+  // The part of the residual a solution must remove: an inequality row's slack (r_k > 0 with
+  // μ_k = 0) is allowed.
+  if (equalities_ >= r.size()) return r.squaredNorm();
+  double sum = r.head(equalities_).squaredNorm();
+  for (Eigen::Index k = equalities_; k < r.size(); ++k) {
+    const double v = mu[k] < 0.0 ? r[k] : std::min(r[k], 0.0);
+    sum += v * v;
+  }
+  return sum;
+}
+
 bool DualNewton::residual(const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
-                          const Eigen::VectorXd& y) {
+                          const Eigen::VectorXd& y, const Eigen::VectorXd& mu) {
   grad_ = b;
   grad_.noalias() -= M * y;
-  const double miss = torque_units ? grad_.cwiseProduct(*torque_units).lpNorm<Eigen::Infinity>()
-                                   : grad_.lpNorm<Eigen::Infinity>();
+  double miss = 0.0;
+  if (equalities_ >= M.rows()) {
+    miss = torque_units ? grad_.cwiseProduct(*torque_units).lpNorm<Eigen::Infinity>()
+                        : grad_.lpNorm<Eigen::Infinity>();
+  } else {
+    // Inequality rows: binding ones (μ_k < 0) must hold with equality, the others only as <=.
+    for (Eigen::Index k = 0; k < M.rows(); ++k) {
+      const double v = k < equalities_ || mu[k] < 0.0 ? grad_[k] : std::min(grad_[k], 0.0);
+      miss = std::max(miss, std::abs(v) * (torque_units ? (*torque_units)[k] : 1.0));
+    }
+  }
   // The torques in play, |b_j| + Σ_i |M_ji| y_i, only when the miss could be within them
   // (bounded above by |b_j| + Σ_i |M_ji| h_i, cached per solve): most iterations skip them.
   if (miss > settings.tolerance * strength_) return false;
@@ -73,13 +98,21 @@ bool DualNewton::residual(const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
 
 void DualNewton::cold_start(const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
                             Eigen::VectorXd& mu) {
-  // The Σ y² optimum without bounds, y = Mᵀμ / 2: (M Mᵀ / 2) μ = b.
+  // The Σ y² optimum without bounds, y = Mᵀμ / 2: (M Mᵀ / 2) μ = b, over the equality rows
+  // (the inequalities start slack, μ_k = 0).
   hessian_.setZero();
   hessian_.selfadjointView<Eigen::Lower>().rankUpdate(M, 0.5);
+  for (Eigen::Index k = equalities_; k < M.rows(); ++k) {
+    hessian_.row(k).setZero();
+    hessian_.col(k).setZero();
+    hessian_(k, k) = 1.0;
+  }
   const double scale = hessian_.diagonal().sum() / static_cast<double>(std::max<Eigen::Index>(1, M.rows()));
   hessian_.diagonal().array() += hessian_regularisation * scale + 1e-300;
   ldlt_.compute(hessian_);
-  mu = ldlt_.solve(b);
+  step_ = b;
+  for (Eigen::Index k = equalities_; k < M.rows(); ++k) step_[k] = 0.0;
+  mu = ldlt_.solve(step_);
 }
 
 DualStatus DualNewton::iterate(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,
@@ -102,7 +135,7 @@ DualStatus DualNewton::iterate(const Eigen::MatrixXd& M, const Eigen::VectorXd& 
   double g = evaluate(M, b, p, h, mu, y);
   iterations_ = 0;
   for (; iterations_ < settings.max_iterations; ++iterations_) {
-    if (residual(M, b, y)) return DualStatus::converged;
+    if (residual(M, b, y, mu)) return DualStatus::converged;
     // Weak duality: g <= Σ h^p for every feasible problem.
     const double rounding = certificate_margin * (cost_max + std::abs(mu.dot(b)) + s_.cwiseAbs().dot(y));
     if (g > cost_max + rounding) return DualStatus::infeasible;
@@ -112,26 +145,36 @@ DualStatus DualNewton::iterate(const Eigen::MatrixXd& M, const Eigen::VectorXd& 
       if (d_[i] > 0.0) hessian_.selfadjointView<Eigen::Lower>().rankUpdate(M.col(i), d_[i]);
     const double scale = hessian_.diagonal().sum() / static_cast<double>(std::max<Eigen::Index>(1, M.rows()));
     hessian_.diagonal().array() += hessian_regularisation * scale + 1e-300;
+    step_ = grad_;
+    for (Eigen::Index k = equalities_; k < M.rows(); ++k) {
+      if (!held(k, mu)) continue;  // a slack inequality: μ_k stays 0 this step
+      hessian_.row(k).setZero();
+      hessian_.col(k).setZero();
+      hessian_(k, k) = 1.0;
+      step_[k] = 0.0;
+    }
     ldlt_.compute(hessian_);
-    step_ = ldlt_.solve(grad_);
+    step_ = ldlt_.solve(step_);
     const double slope = grad_.dot(step_);
     trial_y_.noalias() = M.transpose() * step_;  // Δs, to cap the step
     const double ds = trial_y_.lpNorm<Eigen::Infinity>();
     double t = ds > max_slope_step * slope_max ? max_slope_step * slope_max / ds : 1.0;
-    const double grad_norm = grad_.squaredNorm();
+    const double grad_norm = projected_norm2(grad_, mu);
+    const bool inequalities = equalities_ < M.rows();
     bool accepted = false;
     for (int k = 0; k < max_backtracks; ++k, t *= 0.5) {
       trial_mu_ = mu + t * step_;
+      // (on the orthant: the ascent the projected step achieves, not the step's own slope)
+      const double ascent = inequalities ? (project(trial_mu_), grad_.dot(trial_mu_ - mu)) : t * slope;
       const double g_trial = evaluate(M, b, p, h, trial_mu_, trial_y_);
-      if (g_trial >= g + armijo_fraction * t * slope) {
+      if (g_trial >= g + armijo_fraction * ascent) {
         accepted = true;
       } else if (g_trial >= g - 1e-15 * (std::abs(g) + cost_max)) {
         // Within rounding of g: accept if the torque error shrinks.
-        Eigen::VectorXd& r = step_;  // reused for the trial residual, restored below if rejected
+        Eigen::VectorXd& r = residual_trial_;
         r = b;
         r.noalias() -= M * trial_y_;
-        accepted = r.squaredNorm() < grad_norm;
-        if (!accepted) step_ = (trial_mu_ - mu) / t;
+        accepted = projected_norm2(r, trial_mu_) < grad_norm;
       }
       if (accepted) {
         mu = trial_mu_;
@@ -143,7 +186,7 @@ DualStatus DualNewton::iterate(const Eigen::MatrixXd& M, const Eigen::VectorXd& 
     if (!accepted) break;
     evaluate(M, b, p, h, mu, y);  // restore d_ and s_ at the accepted μ
   }
-  return residual(M, b, y) ? DualStatus::converged : DualStatus::stalled;
+  return residual(M, b, y, mu) ? DualStatus::converged : DualStatus::stalled;
 }
 
 DualStatus DualNewton::solve(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,

@@ -49,6 +49,15 @@ class DualNewton {
   DualStatus solve(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,
                    const Eigen::VectorXd& h, bool warm, Eigen::VectorXd& mu, Eigen::VectorXd& y);
 
+  // General inequalities: the rows of M from `equalities` on are M_k y <= b_k. Their
+  // multipliers are kept <= 0 (the Lagrangian is Σ y^p - μᵀ(M y - b), so μ_k <= 0 prices an
+  // inequality), and the dual becomes a concave maximisation over that orthant: the Newton step
+  // is taken over the equality rows and the inequality rows that are binding (μ_k < 0, or
+  // μ_k = 0 with M_k y > b_k), the others held at 0, and the line search projects onto the
+  // orthant (Bertsekas 1982, projected Newton). The warm start carries the binding set.
+  // Call before solve(); the default (all rows) is the equality-only problem.
+  void set_equality_rows(Eigen::Index equalities) { equalities_ = equalities; }
+
   // Nearest achievable torques: a of min |A a - τ|²/2 + δ|a/c|²/2 over the box, with c the
   // columns' norms (column scaling: the metric stays N·m) and δ a 1e-9 tie-break, by a primal
   // active set on the bounds. a: start on entry (e.g. the failed solve's activations),
@@ -67,15 +76,25 @@ class DualNewton {
   double evaluate(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,
                   const Eigen::VectorXd& h, const Eigen::VectorXd& mu, Eigen::VectorXd& y);
   // grad_ = b - M y and whether every axis meets the tolerance.
-  bool residual(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, const Eigen::VectorXd& y);
+  bool residual(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, const Eigen::VectorXd& y,
+                const Eigen::VectorXd& mu);
+  // |r|² without the slack of the inequality rows that μ holds at 0.
+  double projected_norm2(const Eigen::VectorXd& r, const Eigen::VectorXd& mu) const;
   void cold_start(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, Eigen::VectorXd& mu);
   DualStatus iterate(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,
                      const Eigen::VectorXd& h, Eigen::VectorXd& mu, Eigen::VectorXd& y);
 
-  Eigen::VectorXd s_, d_, trial_mu_, trial_y_, grad_, step_, column_scale_;
+  Eigen::VectorXd s_, d_, trial_mu_, trial_y_, grad_, step_, residual_trial_, column_scale_;
   Eigen::MatrixXd hessian_, scaled_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
   double strength_ = 0.0;  // max_j units_j (|b_j| + Σ_i |M_ji| h_i) of the current solve
+  Eigen::Index equalities_ = Eigen::Index(1) << 40;  // rows before the inequality rows
+  // Projects μ onto the inequality rows' orthant (μ_k <= 0).
+  void project(Eigen::VectorXd& mu) const;
+  // Row k is an inequality held at μ_k = 0 this step (slack: M_k y <= b_k).
+  bool held(Eigen::Index k, const Eigen::VectorXd& mu) const {
+    return k >= equalities_ && mu[k] >= 0.0 && grad_[k] >= 0.0;
+  }
   int iterations_ = 0;
 };
 

@@ -26,14 +26,19 @@ struct ActivationProblem {
   Eigen::VectorXd weights;                // [muscles] >= 0, or empty for all ones
   Cost cost = Cost::sum_squares;
   double exponent = 2.0;                  // p of sum_power, n of stress (3 in C&B 1981)
+  // General linear inequalities G a <= g on top of the torques and the bounds (e.g. the
+  // glenohumeral stability cone, loads/glenoid_stability.hpp), rows in a unit of the caller's
+  // (N for the cone). Empty (0 rows) for none.
+  Eigen::MatrixXd inequality_matrix;      // [inequalities x muscles] G
+  Eigen::VectorXd inequality_bounds;      // [inequalities] g
 };
 
 // Every status is a claim checked after solving in the problem's own units
 // (certificates.hpp, docs/optimisation.md "What a status claims").
 enum class SolveStatus {
   optimal,        // torques met, bounds hold, KKT conditions (or LP duality gap) checked
-  infeasible,     // a Farkas ray proves no 0 <= a <= 1 meets the torques: see failing_axes,
-                  // nearest_torques
+  infeasible,     // a Farkas ray proves no 0 <= a <= 1 meets the torques (and the
+                  // inequalities): see failing_axes, nearest_torques, inequalities_unmet
   not_converged,  // neither could be checked: see reason; activations are not a solution
 };
 
@@ -45,6 +50,7 @@ struct SolveCheck {
   double bounds = 0.0;      // largest bound violation
   double optimality = 0.0;  // relative KKT complementarity, or LP duality gap
   double farkas = 0.0;      // infeasible: relative margin of the verified Farkas ray
+  double inequality = 0.0;  // largest relative violation of G a <= g
 };
 
 struct ActivationSolution {
@@ -61,6 +67,11 @@ struct ActivationSolution {
   double objective = 0.0;            // the chosen cost at the activations (may overflow to inf,
                                      // e.g. stress in Pa^n with n = 100)
   int iterations = 0;
+  Eigen::VectorXd inequality_multipliers;  // [inequalities] >= 0, of G a <= g (cost units per
+                                           // unit of g); empty without inequalities
+  // infeasible: the torques are within reach of the box (nearest_torques = τ, no failing
+  // axes), but not with G a <= g as well; activations are then the Σ a² ones without them.
+  bool inequalities_unmet = false;
   std::vector<int> failing_axes;     // infeasible: axes whose nearest torque misses τ
   Eigen::VectorXd nearest_torques;   // [axes] N·m, infeasible: A a of min |A a - τ|² over the box
   std::string reason;                // not_converged: what failed, with the measured numbers

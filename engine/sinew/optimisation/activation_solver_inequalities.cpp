@@ -1,0 +1,120 @@
+// The activation solver with general inequalities G a <= g (problem.hpp) beside the torques and
+// the bounds: the dual method of dual_newton.hpp over the stacked rows [A; G], whose
+// inequality multipliers stay of one sign (DualNewton::set_equality_rows). The Lagrangian still
+// separates per muscle, so the dual keeps its size (axes + inequalities unknowns) and its warm
+// start; for Σ a² it is piecewise quadratic, and one Newton step is exact once the binding
+// inequalities and the muscles at a bound are known.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "sinew/optimisation/activation_solver.hpp"
+#include "sinew/optimisation/scaling.hpp"
+
+namespace sinew {
+
+void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale) {
+  const Eigen::MatrixXd& A = problem.torque_per_activation;
+  const Eigen::Index m = axes_, k = inequalities_;
+  stacked_.topRows(m) = A;
+  stacked_.bottomRows(k) = problem.inequality_matrix;
+  stacked_rhs_.head(m) = problem.torques;
+  stacked_rhs_.tail(k) = problem.inequality_bounds;
+  // Columns by κ, rows by Jacobi equilibration of M Mᵀ / 2 (as scale(), by powers of two).
+  stacked_b_.setZero();
+  for (Eigen::Index i = 0; i < muscles_; ++i)
+    stacked_b_.noalias() += stacked_.col(i).cwiseAbs2() / (kappa_[i] * kappa_[i]);
+  for (Eigen::Index j = 0; j < m + k; ++j) stacked_row_[j] = inverse_power_of_two(std::sqrt(0.5 * stacked_b_[j]));
+  for (Eigen::Index i = 0; i < muscles_; ++i)
+    stacked_scaled_.col(i) = stacked_row_.cwiseProduct(stacked_.col(i)) / kappa_[i];
+  stacked_b_ = stacked_row_.cwiseProduct(stacked_rhs_);
+  stacked_units_ = stacked_row_.cwiseInverse();
+  h_ = kappa_.cwiseProduct(upper_);
+  const bool warm = stable_warm_exponent_ == p;
+  if (warm) stacked_mu_ = stacked_nu_.cwiseQuotient(stacked_row_);
+  const DualStatus status = stable_newton_.solve(stacked_scaled_, stacked_b_, p, h_, warm, stacked_mu_, y_);
+  solution_.iterations = stable_newton_.iterations();
+  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+  stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_);
+  stable_warm_exponent_ = status == DualStatus::converged ? p : 0.0;
+  if (status != DualStatus::infeasible && check_with_inequalities(problem, p, log_scale)) return;
+  stable_warm_exponent_ = 0.0;
+
+  // Unsolved. A Farkas ray of the stacked system (inequality part of one sign) proves that no
+  // box activation meets both; then whether the torques alone are within reach says which.
+  for (Eigen::Index j = m; j < m + k; ++j) stacked_nu_[j] = std::min(stacked_nu_[j], 0.0);
+  const double margin = status == DualStatus::infeasible
+                            ? farkas_margin(stacked_, stacked_rhs_, zeros_, ones_, stacked_nu_)
+                            : 0.0;
+  solution_.check.farkas = margin;
+  char why[240];
+  if (!(margin > settings.tolerances.farkas)) {
+    std::snprintf(why, sizeof why,
+                  "the dual Newton method with inequalities %s after %d steps (torque residual %.2g, "
+                  "inequality violation %.2g, KKT residual %.2g)",
+                  status == DualStatus::infeasible ? "found the request infeasible but its ray failed the check"
+                                                   : "did not converge",
+                  solution_.iterations, solution_.check.torque, solution_.check.inequality,
+                  solution_.check.optimality);
+    report_unsolved(problem, why, nullptr);
+    if (solution_.status == SolveStatus::infeasible) return;  // the torques alone are out of reach
+    solution_.status = SolveStatus::not_converged;
+    return;
+  }
+  // Proven infeasible with the inequalities. Without them (Σ a², the plain problem's path):
+  scale(problem, upper_);
+  const DualStatus plain = newton_.solve(*matrix_, b_, 2.0, h_, false, mu_, y_);
+  solution_.iterations += newton_.iterations();
+  warm_exponent_ = 0.0;
+  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+  const double reach = relative_residual(A, problem.torques, solution_.activations, residual_);
+  if (plain == DualStatus::converged && reach <= settings.tolerances.torque) {
+    solution_.status = SolveStatus::infeasible;
+    solution_.inequalities_unmet = true;
+    solution_.nearest_torques.noalias() = A * solution_.activations;
+    return;
+  }
+  ray_ = row_.cwiseProduct(mu_);
+  report_unsolved(problem, "the torques are out of reach even without the inequalities",
+                  plain == DualStatus::infeasible ? &ray_ : nullptr);
+}
+
+bool ActivationSolver::check_with_inequalities(const ActivationProblem& problem, double p, double log_scale) {
+  const Eigen::MatrixXd& A = problem.torque_per_activation;
+  const Eigen::Index m = axes_, k = inequalities_;
+  SolveCheck& c = solution_.check;
+  c.torque = relative_residual(A, problem.torques, solution_.activations, residual_);
+  c.bounds = bound_violation(solution_.activations, zeros_, ones_);
+  // Stationarity ∇f = Aᵀν + Gᵀ(-λ) with the stacked multipliers, complementarity of the bounds
+  // (power_kkt_error) and of the inequalities (λ = -ν_G >= 0).
+  c.optimality = power_kkt_error(stacked_, kappa_, p, 1.0, ones_, solution_.activations, stacked_nu_);
+  solution_.inequality_multipliers = -stacked_nu_.tail(k);
+  const InequalityCheck g = inequality_check(problem.inequality_matrix, problem.inequality_bounds,
+                                             solution_.activations, solution_.inequality_multipliers);
+  c.inequality = g.violation;
+  c.optimality = std::max(c.optimality, g.complementarity);
+  const ClaimTolerances& t = settings.tolerances;
+  if (!(c.torque <= t.torque && c.bounds <= 0.0 && c.inequality <= t.torque && c.optimality <= t.kkt)) {
+    solution_.inequality_multipliers.setZero();
+    return false;
+  }
+  solution_.status = SolveStatus::optimal;
+  // Multipliers of the cost itself (β = 1 here) and of the cost over its largest term, as
+  // check_power.
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < muscles_; ++i) largest = std::max(largest, kappa_[i] * solution_.activations[i]);
+  const double scale = std::exp(log_scale);
+  solution_.axis_multipliers = scale * stacked_nu_.head(m);
+  solution_.inequality_multipliers *= scale;
+  if (largest > 0.0) {
+    solution_.cost_log_scale = log_scale + p * std::log(largest);
+    solution_.scaled_multipliers = std::exp(-p * std::log(largest)) * stacked_nu_.head(m);
+  } else {
+    solution_.cost_log_scale = -std::numeric_limits<double>::infinity();
+    solution_.scaled_multipliers.setZero();
+  }
+  return true;
+}
+
+}  // namespace sinew

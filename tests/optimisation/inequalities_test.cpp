@@ -1,0 +1,172 @@
+// General inequalities G a <= g beside the torques and the bounds: random problems where some
+// inequalities bind at the answer, checked with the test's own KKT conditions (inequality
+// multipliers included) and against IPOPT; warm starts along a sequence; a request that only
+// the inequalities make infeasible.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+#include "reference_solvers.hpp"
+#include "sinew/optimisation/activation_solver.hpp"
+
+namespace sinew {
+namespace {
+
+constexpr int axes = 7, muscles = 35, rows = 17;  // as the default model with a 16-sided cone
+constexpr double kkt_tolerance = 1e-9;
+constexpr double ipopt_tolerance = 1e-6;
+
+struct Instance {
+  ActivationProblem problem;
+};
+
+// Torques from an interior activation a0; inequalities through a0 (some exactly tight, the
+// others with slack), so the problem is feasible and the unconstrained answer breaks some.
+Instance random_instance(std::mt19937& rng, double p) {
+  std::normal_distribution<double> arm(0.0, 5.0), normal(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Instance x;
+  Eigen::MatrixXd A(axes, muscles), G(rows, muscles);
+  for (int i = 0; i < muscles; ++i)
+    for (int j = 0; j < axes; ++j) A(j, i) = arm(rng);
+  for (int i = 0; i < muscles; ++i)
+    for (int k = 0; k < rows; ++k) G(k, i) = 100.0 * normal(rng);  // N per unit activation
+  Eigen::VectorXd a0(muscles);
+  for (int i = 0; i < muscles; ++i) a0[i] = 0.05 + 0.9 * unit(rng);
+  Eigen::VectorXd g = G * a0;
+  for (int k = 0; k < rows; ++k)
+    if (unit(rng) < 0.6) g[k] += 200.0 * unit(rng);
+  x.problem = test::make_problem(A, A * a0);
+  x.problem.inequality_matrix = G;
+  x.problem.inequality_bounds = g;
+  if (p != 2.0) {
+    x.problem.cost = Cost::sum_power;
+    x.problem.exponent = p;
+  }
+  return x;
+}
+
+struct Errors {
+  double torque = 0.0, kkt = 0.0, violation = 0.0, complementarity = 0.0;
+  int binding = 0;
+};
+
+// The test's own check of min Σ a^p s.t. A a = τ, G a <= g, 0 <= a <= 1 at (a, ν, λ):
+// stationarity defines the bound multipliers z = ∇f - Aᵀν + Gᵀλ; their complementarity, λ >= 0,
+// feasibility of G a <= g and λ_k (g_k - G_k a) = 0, each relative to the sizes of its terms.
+Errors errors(const ActivationProblem& problem, double p, const ActivationSolution& s) {
+  const Eigen::MatrixXd& A = problem.torque_per_activation;
+  const Eigen::MatrixXd& G = problem.inequality_matrix;
+  const Eigen::VectorXd& a = s.activations;
+  const Eigen::VectorXd& nu = s.axis_multipliers;
+  const Eigen::VectorXd& lambda = s.inequality_multipliers;
+  Errors e;
+  const double scale = (problem.torques.cwiseAbs() + A.cwiseAbs() * a).maxCoeff();
+  e.torque = (A * a - problem.torques).lpNorm<Eigen::Infinity>() / scale;
+  for (Eigen::Index i = 0; i < muscles; ++i) {
+    const double grad = p * std::pow(a[i], p - 1.0);
+    const double s_scale = grad + A.col(i).cwiseAbs().dot(nu.cwiseAbs()) + G.col(i).cwiseAbs().dot(lambda.cwiseAbs());
+    const double z = grad - A.col(i).dot(nu) + G.col(i).dot(lambda);
+    const double product = z > 0.0 ? z * a[i] : -z * (1.0 - a[i]);
+    e.kkt = std::max(e.kkt, product / s_scale);
+  }
+  for (Eigen::Index k = 0; k < G.rows(); ++k) {
+    EXPECT_GE(lambda[k], 0.0);
+    const double row = G.row(k).dot(a), slack = problem.inequality_bounds[k] - row;
+    const double row_scale = std::abs(problem.inequality_bounds[k]) + G.row(k).cwiseAbs().dot(a.transpose());
+    e.violation = std::max(e.violation, std::max(-slack, 0.0) / row_scale);
+    if (lambda[k] > 0.0) {
+      e.complementarity = std::max(e.complementarity, std::abs(slack) / row_scale);
+      ++e.binding;
+    }
+  }
+  return e;
+}
+
+TEST(Inequalities, KktAndIpoptOverRandomProblems) {
+  ActivationSolver solver(axes, muscles, rows);
+  int solved = 0, compared = 0, binding = 0, ipopt_failed = 0;
+  double worst_kkt = 0.0, worst_difference = 0.0;
+  for (double p : {2.0, 1.5, 3.0}) {
+    std::mt19937 rng(static_cast<unsigned>(11 * p));
+    for (int n = 0; n < 100; ++n) {
+      const Instance x = random_instance(rng, p);
+      const ActivationSolution& s = solver.solve(x.problem);
+      ASSERT_EQ(s.status, SolveStatus::optimal) << "p " << p << " #" << n << ": " << s.reason;
+      const Errors e = errors(x.problem, p, s);
+      EXPECT_LT(e.torque, kkt_tolerance);
+      EXPECT_LT(e.kkt, kkt_tolerance);
+      EXPECT_LT(e.violation, kkt_tolerance);
+      EXPECT_LT(e.complementarity, kkt_tolerance);
+      worst_kkt = std::max({worst_kkt, e.kkt, e.complementarity});
+      binding += e.binding;
+      ++solved;
+      if (n >= 20) continue;
+      Eigen::VectorXd reference;
+      if (!test::ipopt_power_cost(x.problem.torque_per_activation, x.problem.torques, x.problem.inequality_matrix,
+                                  x.problem.inequality_bounds, Eigen::VectorXd::Ones(muscles), p,
+                                  Eigen::VectorXd::Ones(muscles), reference)) {
+        ++ipopt_failed;
+        continue;
+      }
+      const double difference = (s.activations - reference).lpNorm<Eigen::Infinity>();
+      EXPECT_LT(difference, ipopt_tolerance) << "p " << p << " #" << n;
+      worst_difference = std::max(worst_difference, difference);
+      ++compared;
+    }
+  }
+  std::printf("%d optimal with %d binding inequalities in all; worst KKT %.2g; %d against IPOPT "
+              "(failed on %d), worst |a - a_IPOPT| %.2g\n",
+              solved, binding, worst_kkt, compared, ipopt_failed, worst_difference);
+  EXPECT_GT(binding, solved);  // the inequalities do bind: the test is not the plain problem's
+  EXPECT_GE(compared, 50);
+}
+
+TEST(Inequalities, WarmStartsAlongASequence) {
+  std::mt19937 rng(3);
+  Instance x = random_instance(rng, 2.0);
+  const Eigen::VectorXd tau = x.problem.torques;
+  ActivationSolver solver(axes, muscles, rows);
+  int steps = 0;
+  for (int f = 0; f < 60; ++f) {
+    x.problem.torques = tau * (1.0 + 0.002 * f);
+    const ActivationSolution& s = solver.solve(x.problem);
+    ASSERT_EQ(s.status, SolveStatus::optimal) << f << ": " << s.reason;
+    EXPECT_LT(errors(x.problem, 2.0, s).kkt, kkt_tolerance);
+    if (f > 0) steps += s.iterations;
+  }
+  EXPECT_LE(steps, 3 * 59);  // warm: a step or two per frame
+}
+
+TEST(Inequalities, InfeasibleOnlyThroughTheInequalities) {
+  std::mt19937 rng(4);
+  Instance x = random_instance(rng, 2.0);
+  // Σ a >= muscles + 1 (a row G = -1, g = -(n + 1)): impossible in the box, whatever the torques.
+  x.problem.inequality_matrix.row(0).setConstant(-1.0);
+  x.problem.inequality_bounds[0] = -(muscles + 1.0);
+  ActivationSolver solver(axes, muscles, rows);
+  const ActivationSolution& s = solver.solve(x.problem);
+  ASSERT_EQ(s.status, SolveStatus::infeasible) << s.reason;
+  EXPECT_TRUE(s.inequalities_unmet);
+  EXPECT_TRUE(s.failing_axes.empty());
+  // The torques are reachable, and the activations reported reach them.
+  const Eigen::MatrixXd& A = x.problem.torque_per_activation;
+  EXPECT_LT((A * s.activations - x.problem.torques).lpNorm<Eigen::Infinity>(), 1e-9 * x.problem.torques.cwiseAbs().maxCoeff() + 1e-9);
+  EXPECT_GT(s.check.farkas, 0.0);
+}
+
+TEST(Inequalities, TorquesOutOfReachStillSayWhichAxes) {
+  std::mt19937 rng(5);
+  Instance x = random_instance(rng, 2.0);
+  x.problem.torques *= 50.0;
+  ActivationSolver solver(axes, muscles, rows);
+  const ActivationSolution& s = solver.solve(x.problem);
+  ASSERT_EQ(s.status, SolveStatus::infeasible) << s.reason;
+  EXPECT_FALSE(s.inequalities_unmet);
+  EXPECT_FALSE(s.failing_axes.empty());
+}
+
+}  // namespace
+}  // namespace sinew
