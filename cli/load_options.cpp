@@ -17,6 +17,9 @@ void LoadOptions::add_to(CLI::App& command) {
   command.add_option("--hand-load", hand_load, "Force at the hand, N, world frame: fx,fy,fz (e.g. 0,-50,0)");
   command.add_option("--hand-moment", hand_moment, "Moment on the hand, N·m, world frame: mx,my,mz");
   no_weights_option = command.add_flag("--no-weights", no_weights, "With a hand load: leave out the segment weights");
+  command.add_flag("--no-stability", no_stability,
+                   "Leave out glenohumeral stability (the GH force kept inside the glenoid cone; on by "
+                   "default when the model has a glenoid)");
   add_axes_to(command);
   add_cost_to(command);
 }

@@ -19,6 +19,7 @@ struct LoadOptions {
   std::vector<std::string> torques;  // "NAME=NM"
   std::string hand_load, hand_moment;  // "fx,fy,fz"
   bool no_weights = false;
+  bool no_stability = false;         // --no-stability: the plain torque problem
   std::string axes;                  // "SC.x,SC.z,..." (default: the seed's)
   std::string cost = "sum_squares";
   double exponent = 0.0;             // p of sum_power, n of stress, when --exponent is given

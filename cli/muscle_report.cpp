@@ -80,6 +80,7 @@ void lines_json(JsonWriter& json, const Model& model, const Data& data) {
 std::string activations_table(const Model& model, const ActivationReport& r) {
   const ActivationSolution& s = *r.solution;
   std::string out = format("\nStatic optimisation (%s): %s\n", to_string(r.cost), to_string(s.status));
+  if (!r.stability.empty()) out += "  " + r.stability + "\n";
   out += format("  %-8s %10s %10s %10s %22s\n", "axis", "asked", "achieved", "residual", "feasible range (N·m)");
   for (size_t k = 0; k < r.axes.size(); ++k) {
     const double achieved = r.requested[k] + s.torque_residual[k];
@@ -91,6 +92,11 @@ std::string activations_table(const Model& model, const ActivationReport& r) {
     const double shown = s.status == SolveStatus::infeasible ? s.nearest_torques[k] : achieved;
     out += format("  %-8s %10.3f %10.3f %10.2e %22s\n", model.coordinates[r.axes[k]].name.c_str(), r.requested[k], shown,
                   shown - r.requested[k], range.c_str());
+  }
+  if (s.status == SolveStatus::infeasible && s.inequalities_unmet) {
+    out += "  infeasible: " + (r.infeasible_cause.empty() ? std::string("the torques are within reach, but not with the inequalities")
+                                                          : r.infeasible_cause);
+    return out + "\n  (no activations are reported)\n";
   }
   if (s.status == SolveStatus::infeasible) {
     out += "  infeasible: the muscles cannot produce these torques; axes that cannot be met:";
@@ -114,6 +120,8 @@ void activations_json(JsonWriter& json, const Model& model, const ActivationRepo
       .key("cost").value(to_string(r.cost))
       .key("status").value(to_string(s.status));
   if (s.status == SolveStatus::not_converged) json.key("reason").value(s.reason);
+  if (!r.stability.empty()) json.key("stability").value(r.stability);
+  if (s.status == SolveStatus::infeasible && s.inequalities_unmet) json.key("cause").value(r.infeasible_cause);
   json.key("objective").value(s.objective)
       .key("iterations").value(s.iterations);
   json.key("axes").begin_array();

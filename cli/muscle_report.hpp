@@ -21,6 +21,8 @@ struct ActivationReport {
   const ActivationSolution* solution = nullptr;
   const std::vector<AxisRange>* ranges = nullptr;  // [axes]
   Cost cost = Cost::sum_squares;
+  std::string stability;            // how glenohumeral stability entered the solve (one line)
+  std::string infeasible_cause;     // infeasible with the torques in reach: why, in words
 };
 std::string activations_table(const Model& model, const ActivationReport& report);
 void activations_json(JsonWriter& json, const Model& model, const ActivationReport& report);

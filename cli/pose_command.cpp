@@ -13,6 +13,7 @@
 #include "report.hpp"
 #include "sinew/error.hpp"
 #include "sinew/evaluate.hpp"
+#include "sinew/loads/glenoid_stability.hpp"
 #include "sinew/loads/joint_reactions.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
@@ -27,6 +28,46 @@ struct PoseOptions {
   LoadOptions loads;
   bool json = false;
 };
+
+bool stability_supported(const ActivationProblem& problem) {
+  switch (problem.cost) {
+    case Cost::sum_squares:
+    case Cost::force_ratio_squared: return true;
+    case Cost::sum_power:
+    case Cost::stress: return problem.exponent > 1.0 && problem.exponent <= ActivationSolverSettings{}.dual_exponent_limit;
+    case Cost::min_max: return false;
+  }
+  return false;
+}
+
+std::string format_stability(const Model& model) {
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "glenohumeral stability: on (GH force inside a %d-sided cone inscribed in the %.2f x %.2f deg "
+                "glenoid ellipse, %.2f deg short of it at most; --no-stability for none)",
+                glenoid_polygon_sides, model.glenoid.half_angle_y * 180.0 / M_PI, model.glenoid.half_angle_z * 180.0 / M_PI,
+                polygon_angular_error(model.glenoid, glenoid_polygon_sides) * 180.0 / M_PI);
+  return text;
+}
+
+// Why an unstable request fails, with the nearest reachable force's angle outside the rim.
+std::string dislocation(const Model& model, GlenoidStability& stability, const ActivationProblem& problem) {
+  Eigen::VectorXd a;
+  GlenoidLoad load;
+  if (!nearest_glenoid_force(model, stability, problem, a, load))
+    return "the humerus would dislocate: no activations that meet the torques keep the GH force inside the glenoid";
+  char text[240];
+  if (!load.compressive)
+    std::snprintf(text, sizeof text,
+                  "the humerus would dislocate: the nearest reachable force pulls the head out of the socket "
+                  "(%.1f deg from the glenoid normal)", load.angle * 180.0 / M_PI);
+  else
+    std::snprintf(text, sizeof text,
+                  "the humerus would dislocate: the nearest reachable force points %.1f deg outside the glenoid rim "
+                  "(%.1f deg from the normal, %.0f N)",
+                  degrees_outside_rim(load), load.angle * 180.0 / M_PI, load.force.norm());
+  return text;
+}
 
 // kExitSuccess: solved or nothing asked; kExitUnsolved: the torques are infeasible or the solver failed.
 int run_pose(const GlobalOptions& global, const PoseOptions& options) {
@@ -43,9 +84,20 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
   ActivationReport report;
   report.axes = axes;
   ActivationProblem problem;
-  ActivationSolver solver(static_cast<int>(axes.size()), static_cast<int>(model.lines.size()));
+  options.loads.set_cost(problem);
+  // Glenohumeral stability: on when the model has a glenoid, unless --no-stability; for the
+  // costs the solver handles with inequalities (the dual's: p <= 3).
+  const bool stable = model.glenoid.enabled && !options.loads.no_stability && stability_supported(problem);
+  const int rows = stable ? glenoid_stability_rows(model) : 0;
+  if (stable)
+    report.stability = format_stability(model);
+  else if (model.glenoid.enabled && !options.loads.no_stability)
+    report.stability = "glenohumeral stability: not applied (not yet solved with this cost; --cost sum_squares, "
+                       "or sum_power/stress with an exponent up to 3)";
+  ActivationSolver solver(static_cast<int>(axes.size()), static_cast<int>(model.lines.size()), rows);
   FeasibleRanges ranges(static_cast<int>(axes.size()), static_cast<int>(model.lines.size()));
   const bool solve = options.loads.requested();
+  std::unique_ptr<GlenoidStability> stability;
   if (solve) {
     const Eigen::VectorXd tau = options.loads.requested_torques(model, data);
     for (const std::string& t : options.loads.torques) {
@@ -58,8 +110,13 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
     options.loads.set_cost(problem);
     LoadOptions::check_cost_magnitudes(model, problem);
     fill_activation_problem(model, data, axes, tau, problem);
+    if (stable) {
+      stability = std::make_unique<GlenoidStability>(make_glenoid_stability(model, static_cast<int>(axes.size())));
+      fill_glenoid_stability(model, data, options.loads.hand(), options.loads.weights(), *stability, problem);
+    }
     report.requested = problem.torques;
     report.solution = &solver.solve(problem);
+    if (stable && report.solution->inequalities_unmet) report.infeasible_cause = dislocation(model, *stability, problem);
     report.ranges = &ranges.compute(problem.torque_per_activation, problem.torques);
     report.cost = problem.cost;
   }

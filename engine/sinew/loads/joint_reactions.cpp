@@ -75,9 +75,13 @@ GlenoidLoad glenoid_load(const Model& model, const Data& data, const JointReacti
   assert(g.enabled);
   const int scapula = model.joints[g.joint].parent;
   const Mat3 world_R_glenoid = data.world_T_body[scapula].rotation * g.parent_T_glenoid.rotation;
+  return glenoid_load_of(g, world_R_glenoid.transpose() * -reaction.force);  // the head on the glenoid
+}
+
+GlenoidLoad glenoid_load_of(const Glenoid& g, const Vec3& force) {
   GlenoidLoad out;
   out.evaluated = true;
-  out.force = world_R_glenoid.transpose() * -reaction.force;  // the head on the glenoid
+  out.force = force;
   const double magnitude = out.force.norm();
   if (magnitude < kNoForce) return out;  // nothing presses: neither compressive nor inside
   const Vec3 f = out.force / magnitude;

@@ -75,5 +75,7 @@ void compute_joint_reactions(const Model& model, const Data& data, const Eigen::
 
 // The glenoid load of the reaction `reaction` at Model::glenoid.joint. Needs model.glenoid.enabled.
 GlenoidLoad glenoid_load(const Model& model, const Data& data, const JointReaction& reaction);
+// The same judgement of a force (N) already in the glenoid frame.
+GlenoidLoad glenoid_load_of(const Glenoid& glenoid, const Vec3& force);
 
 }  // namespace sinew
