@@ -56,6 +56,41 @@ void sum_squares_warm(benchmark::State& state) {
 }
 BENCHMARK(sum_squares_warm)->Unit(benchmark::kMicrosecond);
 
+// The same frame loop with 17 general inequalities G a <= g (the size of the glenohumeral
+// stability rows): random rows through a point of each frame's feasible set, about half of them
+// tight there, so that some bind at the answer.
+void sum_squares_warm_inequalities(benchmark::State& state) {
+  Sequence s = make_sequence(1);
+  constexpr int rows = 17;
+  std::mt19937 rng(9);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::MatrixXd G(rows, muscles);
+  for (int k = 0; k < rows; ++k)
+    for (int i = 0; i < muscles; ++i) G(k, i) = 100.0 * normal(rng);
+  Eigen::VectorXd slack(rows);
+  for (int k = 0; k < rows; ++k) slack[k] = unit(rng) < 0.5 ? 0.0 : 200.0 * unit(rng);
+  // (a feasible point of every frame: the Σ a² answer without the rows)
+  sinew::ActivationSolver plain(axes, muscles);
+  for (sinew::ActivationProblem& p : s.problems) {
+    const Eigen::VectorXd a = plain.solve(p).activations;
+    p.inequality_matrix = G;
+    p.inequality_bounds = G * a + slack;
+  }
+  sinew::ActivationSolver solver(axes, muscles, rows);
+  int f = 0, iterations = 0, solves = 0;
+  for (auto _ : state) {
+    const sinew::ActivationSolution& r = solver.solve(s.problems[f]);
+    benchmark::DoNotOptimize(r.activations.data());
+    iterations += r.iterations;
+    ++solves;
+    if (r.status != sinew::SolveStatus::optimal) state.SkipWithError("not optimal");
+    f = (f + 1) % frames;
+  }
+  state.counters["newton_steps"] = double(iterations) / solves;
+}
+BENCHMARK(sum_squares_warm_inequalities)->Unit(benchmark::kMicrosecond);
+
 void sum_squares_cold(benchmark::State& state) {
   const Sequence s = make_sequence(2);
   sinew::ActivationSolver solver(axes, muscles);
