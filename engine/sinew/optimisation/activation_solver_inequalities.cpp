@@ -22,12 +22,19 @@ void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem,
   stacked_rhs_.head(m) = problem.torques;
   stacked_rhs_.tail(k) = problem.inequality_bounds;
   // Columns by κ, rows by Jacobi equilibration of M Mᵀ / 2 (as scale(), by powers of two).
+  // (unweighted, the frame-loop case: no division per entry)
+  const bool unweighted = (kappa_.array() == 1.0).all();
   stacked_b_.setZero();
-  for (Eigen::Index i = 0; i < muscles_; ++i)
-    stacked_b_.noalias() += stacked_.col(i).cwiseAbs2() / (kappa_[i] * kappa_[i]);
+  for (Eigen::Index i = 0; i < muscles_; ++i) {
+    if (unweighted) stacked_b_.noalias() += stacked_.col(i).cwiseAbs2();
+    else stacked_b_.noalias() += stacked_.col(i).cwiseAbs2() / (kappa_[i] * kappa_[i]);
+  }
   for (Eigen::Index j = 0; j < m + k; ++j) stacked_row_[j] = inverse_power_of_two(std::sqrt(0.5 * stacked_b_[j]));
-  for (Eigen::Index i = 0; i < muscles_; ++i)
-    stacked_scaled_.col(i) = stacked_row_.cwiseProduct(stacked_.col(i)) / kappa_[i];
+  if (unweighted)
+    stacked_scaled_.noalias() = stacked_row_.asDiagonal() * stacked_;
+  else
+    for (Eigen::Index i = 0; i < muscles_; ++i)
+      stacked_scaled_.col(i) = stacked_row_.cwiseProduct(stacked_.col(i)) / kappa_[i];
   stacked_b_ = stacked_row_.cwiseProduct(stacked_rhs_);
   stacked_units_ = stacked_row_.cwiseInverse();
   h_ = kappa_.cwiseProduct(upper_);

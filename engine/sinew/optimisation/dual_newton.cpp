@@ -24,7 +24,11 @@ constexpr double nearest_tie_break = 1e-9;
 
 DualNewton::DualNewton(int rows, int cols)
     : s_(cols), d_(cols), trial_mu_(rows), trial_y_(cols), grad_(rows), step_(rows), residual_trial_(rows),
-      column_scale_(cols), hessian_(rows, rows), scaled_(rows, cols), ldlt_(rows) {}
+      column_scale_(cols), hessian_(rows, rows), scaled_(rows, cols), ldlt_(rows), compact_(rows, cols),
+      compact_rhs_(rows), in_play_(static_cast<std::size_t>(rows)) {
+  sized_ldlt_.reserve(static_cast<std::size_t>(rows) + 1);
+  for (int k = 0; k <= rows; ++k) sized_ldlt_.emplace_back(k);
+}
 
 double DualNewton::evaluate(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,
                             const Eigen::VectorXd& h, const Eigen::VectorXd& mu,
@@ -140,21 +144,17 @@ DualStatus DualNewton::iterate(const Eigen::MatrixXd& M, const Eigen::VectorXd& 
     const double rounding = certificate_margin * (cost_max + std::abs(mu.dot(b)) + s_.cwiseAbs().dot(y));
     if (g > cost_max + rounding) return DualStatus::infeasible;
     // Newton step with the active set fixed: (M D Mᵀ + εI) step = ∇g.
-    hessian_.setZero();
-    for (Eigen::Index i = 0; i < n; ++i)
-      if (d_[i] > 0.0) hessian_.selfadjointView<Eigen::Lower>().rankUpdate(M.col(i), d_[i]);
-    const double scale = hessian_.diagonal().sum() / static_cast<double>(std::max<Eigen::Index>(1, M.rows()));
-    hessian_.diagonal().array() += hessian_regularisation * scale + 1e-300;
-    step_ = grad_;
-    for (Eigen::Index k = equalities_; k < M.rows(); ++k) {
-      if (!held(k, mu)) continue;  // a slack inequality: μ_k stays 0 this step
-      hessian_.row(k).setZero();
-      hessian_.col(k).setZero();
-      hessian_(k, k) = 1.0;
-      step_[k] = 0.0;
+    if (equalities_ < M.rows()) {
+      inequality_step(M, mu);
+    } else {
+      hessian_.setZero();
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (d_[i] > 0.0) hessian_.selfadjointView<Eigen::Lower>().rankUpdate(M.col(i), d_[i]);
+      const double scale = hessian_.diagonal().sum() / static_cast<double>(std::max<Eigen::Index>(1, M.rows()));
+      hessian_.diagonal().array() += hessian_regularisation * scale + 1e-300;
+      ldlt_.compute(hessian_);
+      step_ = ldlt_.solve(grad_);
     }
-    ldlt_.compute(hessian_);
-    step_ = ldlt_.solve(step_);
     const double slope = grad_.dot(step_);
     trial_y_.noalias() = M.transpose() * step_;  // Δs, to cap the step
     const double ds = trial_y_.lpNorm<Eigen::Infinity>();
@@ -187,6 +187,31 @@ DualStatus DualNewton::iterate(const Eigen::MatrixXd& M, const Eigen::VectorXd& 
     evaluate(M, b, p, h, mu, y);  // restore d_ and s_ at the accepted μ
   }
   return residual(M, b, y, mu) ? DualStatus::converged : DualStatus::stalled;
+}
+
+void DualNewton::inequality_step(const Eigen::MatrixXd& M, const Eigen::VectorXd& mu) {
+  // Over the rows in play only (the equalities and the binding inequalities; a slack one keeps
+  // μ_k = 0 this step): their rows copied together, so the system is as small as they are.
+  Eigen::Index r = 0;
+  for (Eigen::Index k = 0; k < M.rows(); ++k)
+    if (!held(k, mu)) {
+      in_play_[static_cast<std::size_t>(r)] = static_cast<int>(k);
+      compact_.row(r) = M.row(k);
+      compact_rhs_[r] = grad_[k];
+      ++r;
+    }
+  auto H = hessian_.topLeftCorner(r, r);
+  H.setZero();
+  for (Eigen::Index i = 0; i < M.cols(); ++i)
+    if (d_[i] > 0.0) H.selfadjointView<Eigen::Lower>().rankUpdate(compact_.col(i).head(r), d_[i]);
+  const double scale = H.diagonal().sum() / static_cast<double>(std::max<Eigen::Index>(1, r));
+  H.diagonal().array() += hessian_regularisation * scale + 1e-300;
+  Eigen::LDLT<Eigen::MatrixXd>& ldlt = sized_ldlt_[static_cast<std::size_t>(r)];
+  ldlt.compute(H);
+  auto x = compact_rhs_.head(r);
+  ldlt.solveInPlace(x);
+  step_.setZero();
+  for (Eigen::Index j = 0; j < r; ++j) step_[in_play_[static_cast<std::size_t>(j)]] = x[j];
 }
 
 DualStatus DualNewton::solve(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, double p,

@@ -23,6 +23,8 @@
 // value above that bound says that no box activation meets b; μ is then a Farkas ray, which the
 // caller verifies in the problem's own units. All work arrays are sized at construction;
 // solving allocates nothing.
+#include <vector>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
@@ -87,6 +89,14 @@ class DualNewton {
   Eigen::VectorXd s_, d_, trial_mu_, trial_y_, grad_, step_, residual_trial_, column_scale_;
   Eigen::MatrixXd hessian_, scaled_;
   Eigen::LDLT<Eigen::MatrixXd> ldlt_;
+  // With inequalities: the Newton step over the rows in play (into step_), and its workspace:
+  // those rows of M, their gradient, their indices, and one factorisation per system size
+  // (so that none reallocates).
+  void inequality_step(const Eigen::MatrixXd& M, const Eigen::VectorXd& mu);
+  Eigen::MatrixXd compact_;
+  Eigen::VectorXd compact_rhs_;
+  std::vector<int> in_play_;
+  std::vector<Eigen::LDLT<Eigen::MatrixXd>> sized_ldlt_;
   double strength_ = 0.0;  // max_j units_j (|b_j| + Σ_i |M_ji| h_i) of the current solve
   Eigen::Index equalities_ = Eigen::Index(1) << 40;  // rows before the inequality rows
   // Projects μ onto the inequality rows' orthant (μ_k <= 0).
