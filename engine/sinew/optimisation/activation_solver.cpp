@@ -22,19 +22,17 @@ constexpr double min_max_slack = 1e-10;
 constexpr double row_balance = 1024.0;
 // Room for the reason text, reserved once so that writing it allocates nothing.
 constexpr std::size_t reason_capacity = 400;
+// Margins δ (fractions of each bound) of the barrier method's strictly interior start, tried
+// in turn: the wider one first, a start well inside the box.
+constexpr double interior_margins[] = {1e-3, 1e-9};
+// From an unfinished barrier point, activations below these fractions of the largest (or this
+// close to their upper bound, relative) start the primal active-set method at the bound.
+constexpr double crossover_snaps[] = {1e-6, 1e-4, 1e-2};
 
 double weight(const ActivationProblem& problem, Eigen::Index i) {
   return problem.weights.size() ? problem.weights[i] : 1.0;
 }
 
-const char* to_string(DualStatus s) {
-  switch (s) {
-    case DualStatus::converged: return "converged";
-    case DualStatus::infeasible: return "found the request infeasible";
-    case DualStatus::stalled: return "stalled";
-  }
-  return "?";
-}
 }  // namespace
 
 const char* to_string(SolveStatus status) {
@@ -71,8 +69,12 @@ bool power_form(const ActivationProblem& problem, Eigen::VectorXd& kappa, double
   }
   // w a^p = (w^(1/p) a)^p; stress: w (a F_max / PCSA)^n = (w^(1/n) (F_max/PCSA) a)^n
   // (Crowninshield & Brand 1981).
+  // (unweighted costs, the frame-loop case, need no pow per muscle)
+  const bool unweighted = problem.weights.size() == 0;
   for (Eigen::Index i = 0; i < n; ++i) {
-    kappa[i] = std::pow(weight(problem, i), 1.0 / p);
+    kappa[i] = unweighted   ? 1.0
+             : p == 2.0     ? std::sqrt(weight(problem, i))
+                            : std::pow(weight(problem, i), 1.0 / p);
     if (problem.cost == Cost::stress)
       kappa[i] *= problem.max_force.size() ? problem.max_force[i] / problem.pcsa[i] : specific_tension;
   }
@@ -121,11 +123,15 @@ std::string validate(const ActivationProblem& problem) {
     return "exponent: must be finite and >= 1";
   if (problem.cost == Cost::stress && problem.pcsa.size() == 0)
     return "pcsa: the stress cost needs the PCSA of every muscle";
+  const Eigen::MatrixXd& G = problem.inequality_matrix;
+  if (G.rows() != 0 && G.cols() != n) return "inequality_matrix: one column per muscle expected";
+  if (problem.inequality_bounds.size() != G.rows()) return "inequality_bounds: one value per inequality expected";
+  if (!G.allFinite() || !problem.inequality_bounds.allFinite()) return "inequalities: not finite";
   return {};
 }
 
-ActivationSolver::ActivationSolver(int axes, int muscles)
-    : axes_(axes), muscles_(muscles), newton_(axes, muscles), primal_(axes, muscles),
+ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
+    : axes_(axes), muscles_(muscles), newton_(axes, muscles), primal_(axes, muscles), barrier_(axes, muscles),
       linear_lp_(axes, muscles), min_max_lp_(axes + muscles, 2 * muscles + 1),
       min_max_e_(Eigen::MatrixXd::Zero(axes + muscles, 2 * muscles + 1)), scaled_(axes, muscles),
       min_max_b_(Eigen::VectorXd::Zero(axes + muscles)), min_max_duals_(axes + muscles),
@@ -133,15 +139,25 @@ ActivationSolver::ActivationSolver(int axes, int muscles)
       min_max_upper_(2 * muscles + 1), kappa_(muscles), row_(axes), b_(axes), h_(muscles),
       y_(muscles), torque_units_(Eigen::VectorXd::Ones(axes)), mu_(Eigen::VectorXd::Zero(axes)), nu_(Eigen::VectorXd::Zero(axes)), ray_(axes),
       residual_(axes), ones_(Eigen::VectorXd::Ones(muscles)), zeros_(Eigen::VectorXd::Zero(muscles)),
-      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles) {
+      upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles), shrunk_b_(axes), shrunk_h_(muscles), barrier_point_(muscles),
+      inequalities_(inequalities), stable_newton_(axes + inequalities, muscles),
+      stacked_(axes + inequalities, muscles), stacked_scaled_(axes + inequalities, muscles),
+      stacked_rhs_(axes + inequalities), stacked_b_(axes + inequalities), stacked_row_(axes + inequalities),
+      stacked_units_(axes + inequalities), stacked_mu_(Eigen::VectorXd::Zero(axes + inequalities)),
+      stacked_nu_(axes + inequalities) {
+  stable_newton_.set_equality_rows(axes);
+  stable_newton_.torque_units = &stacked_units_;
+  solution_.inequality_multipliers = Eigen::VectorXd::Zero(inequalities);
   solution_.activations = Eigen::VectorXd::Zero(muscles);
   solution_.torque_residual = Eigen::VectorXd::Zero(axes);
   solution_.axis_multipliers = Eigen::VectorXd::Zero(axes);
+  solution_.scaled_multipliers = Eigen::VectorXd::Zero(axes);
   solution_.nearest_torques = Eigen::VectorXd::Zero(axes);
   solution_.failing_axes.reserve(axes);
   solution_.reason.reserve(reason_capacity);
   newton_.torque_units = &torque_units_;
   primal_.torque_units = &torque_units_;
+  barrier_.torque_units = &torque_units_;
 }
 
 void ActivationSolver::set_reason(const char* format, ...) {
@@ -162,18 +178,40 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
   solution_.check = SolveCheck{};
   solution_.nearest_torques = problem.torques;
   solution_.axis_multipliers.setZero();
+  solution_.scaled_multipliers.setZero();
+  solution_.cost_log_scale = 0.0;
   solution_.iterations = 0;
   solution_.status = SolveStatus::not_converged;
+  solution_.inequalities_unmet = false;
+  solution_.inequality_multipliers.setZero();
+  const Eigen::Index rows = problem.inequality_matrix.rows();
+  if (rows != 0 && (rows != inequalities_ || problem.inequality_matrix.cols() != muscles_ ||
+                    problem.inequality_bounds.size() != rows))
+    throw std::invalid_argument("ActivationSolver::solve: inequality rows differ from the solver's");
   double p = 2.0, log_scale = 0.0;
-  if (!power_form(problem, kappa_, p, log_scale)) {
+  if (rows != 0) {
+    const bool dual = power_form(problem, kappa_, p, log_scale) && p > 1.0 && p <= settings.dual_exponent_limit;
+    if (dual) {
+      solve_with_inequalities(problem, p, log_scale);
+    } else {
+      solution_.activations.setZero();
+      set_reason("general inequalities (e.g. glenohumeral stability) are handled for Σ a² and power costs "
+                 "with 1 < p <= %g; this cost is not yet solved with them",
+                 settings.dual_exponent_limit);
+    }
+  } else if (!power_form(problem, kappa_, p, log_scale)) {
     solve_min_max(problem);
   } else if (p == 1.0) {
     solve_linear(problem, log_scale);
   } else {
     solve_power(problem, p, log_scale);
   }
-  solution_.torque_residual.noalias() = A * solution_.activations;
-  solution_.torque_residual -= problem.torques;
+  if (solution_.status == SolveStatus::optimal && problem.cost != Cost::min_max) {
+    solution_.torque_residual = residual_;  // A a - τ at these activations, from the check
+  } else {
+    solution_.torque_residual.noalias() = A * solution_.activations;
+    solution_.torque_residual -= problem.torques;
+  }
   solution_.objective = 0.0;
   if (solution_.status == SolveStatus::optimal) {
     if (problem.cost == Cost::min_max) {
@@ -203,7 +241,10 @@ void ActivationSolver::scale(const ActivationProblem& problem, const Eigen::Vect
   const bool unweighted = (kappa_.array() == 1.0).all();
   double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
   b_.setZero();  // Σ_i (A_ji / κ_i)², column by column (vectorised)
-  for (Eigen::Index i = 0; i < muscles_; ++i) b_.noalias() += A.col(i).cwiseAbs2() / (kappa_[i] * kappa_[i]);
+  if (unweighted)
+    for (Eigen::Index i = 0; i < muscles_; ++i) b_.noalias() += A.col(i).cwiseAbs2();
+  else
+    for (Eigen::Index i = 0; i < muscles_; ++i) b_.noalias() += A.col(i).cwiseAbs2() / (kappa_[i] * kappa_[i]);
   for (Eigen::Index j = 0; j < axes_; ++j) {
     row_[j] = inverse_power_of_two(std::sqrt(0.5 * b_[j]));
     smallest = std::min(smallest, row_[j]);
@@ -233,55 +274,137 @@ bool ActivationSolver::check_power(const ActivationProblem& problem, double p, d
   const ClaimTolerances& t = settings.tolerances;
   if (!(c.torque <= t.torque && c.bounds <= 0.0 && c.optimality <= t.kkt)) return false;
   solution_.status = SolveStatus::optimal;
-  // λ of the cost itself: exp(log_scale) β^p ν.
+  // λ of the cost itself: exp(log_scale) β^p ν; of the cost over its largest term
+  // exp(log_scale) β'^p, β' = max κ a: (β / β')^p ν.
+  double largest = 0.0;
+  for (Eigen::Index i = 0; i < muscles_; ++i) largest = std::max(largest, kappa_[i] * solution_.activations[i]);
   solution_.axis_multipliers = std::exp(log_scale + p * std::log(beta)) * nu_;
+  if (largest > 0.0) {
+    solution_.cost_log_scale = log_scale + p * std::log(largest);
+    solution_.scaled_multipliers = std::exp(p * (std::log(beta) - std::log(largest))) * nu_;
+  } else {
+    solution_.cost_log_scale = -std::numeric_limits<double>::infinity();
+    solution_.scaled_multipliers.setZero();
+  }
   return true;
 }
 
 void ActivationSolver::solve_power(const ActivationProblem& problem, double p, double log_scale) {
-  // The dual first: for p up to dual_exponent_limit at p itself (usually the answer, in a step
-  // or two from the warm start), beyond it at p = 2 as the start of the primal method.
+  // The dual for p up to dual_exponent_limit (usually the answer, in a step or two from the
+  // warm start); the barrier method beyond it, or when the dual's answer fails its check.
   scale(problem, upper_);
-  const double p_dual = p > settings.dual_exponent_limit ? 2.0 : p;
-  const bool warm = warm_exponent_ == p_dual;
-  if (warm) mu_ = nu_.cwiseQuotient(row_);  // ν = diag(row) μ
-  const DualStatus status = newton_.solve(*matrix_, b_, p_dual, h_, warm, mu_, y_);
-  solution_.iterations = newton_.iterations();
-  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
-  nu_ = row_.cwiseProduct(mu_);
-  if (status == DualStatus::infeasible) {
-    warm_exponent_ = 0.0;
-    ray_ = nu_;
-    report_unsolved(problem, "the dual Newton method found the request infeasible", &ray_);
-    return;
+  if (p <= settings.dual_exponent_limit) {
+    const bool warm = warm_exponent_ == p;
+    if (warm) mu_ = nu_.cwiseQuotient(row_);  // ν = diag(row) μ
+    const DualStatus status = newton_.solve(*matrix_, b_, p, h_, warm, mu_, y_);
+    solution_.iterations = newton_.iterations();
+    solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+    nu_ = row_.cwiseProduct(mu_);
+    if (status == DualStatus::infeasible) {
+      warm_exponent_ = 0.0;
+      ray_ = nu_;
+      report_unsolved(problem, "the dual Newton method found the request infeasible", &ray_);
+      return;
+    }
+    warm_exponent_ = status == DualStatus::converged ? p : 0.0;
+    if (check_power(problem, p, log_scale, 1.0)) return;
+    // What the dual cannot represent (a tiny activation behind a huge moment arm): the primal
+    // active-set Newton method from the dual's answer, which is nearly right.
+    if (solve_primal(problem, p, log_scale)) return;
   }
-  warm_exponent_ = status == DualStatus::converged ? p_dual : 0.0;
-  if (p_dual == p && check_power(problem, p, log_scale, 1.0)) return;
-  solve_primal(problem, p, log_scale);
+  solve_barrier(problem, p, log_scale);
 }
 
-void ActivationSolver::solve_primal(const ActivationProblem& problem, double p, double log_scale) {
+bool ActivationSolver::solve_primal(const ActivationProblem& problem, double p, double log_scale) {
   // From the dual's answer y_ (in the units of scale()), in units where the largest activation
   // is about 1 so that y^p neither under- nor overflows: y = κ a / β, M y = b / β.
   double beta = y_.maxCoeff();
   if (!(beta > 0.0)) beta = 1.0;
   y_ /= beta;
-  b_ /= beta;
-  h_ /= beta;
-  const PrimalStatus status = primal_.solve(*matrix_, b_, p, h_, y_, mu_);
+  shrunk_b_ = b_ / beta;
+  shrunk_h_ = h_ / beta;
+  primal_.solve(*matrix_, shrunk_b_, p, shrunk_h_, y_, mu_);
   solution_.iterations += primal_.iterations();
   solution_.activations = (beta * y_).cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
   nu_ = row_.cwiseProduct(mu_) / beta;  // ν of Σ (κ a / β)^p
-  if (check_power(problem, p, log_scale, beta)) return;
-  warm_exponent_ = 0.0;
+  return check_power(problem, p, log_scale, beta);
+}
+
+
+void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p, double log_scale) {
+  // A strictly interior start: the Σ y² answer on the box shrunk by δ on both sides,
+  // y = δ h + y', M y' = b - δ M h, 0 <= y' <= (1 - 2δ) h.
+  DualStatus start = DualStatus::stalled;
+  for (double delta : interior_margins) {
+    shrunk_b_ = b_;
+    shrunk_b_.noalias() -= *matrix_ * (delta * h_);
+    shrunk_h_ = (1.0 - 2.0 * delta) * h_;
+    start = newton_.solve(*matrix_, shrunk_b_, 2.0, shrunk_h_, false, mu_, y_);
+    solution_.iterations += newton_.iterations();
+    if (start == DualStatus::converged) {
+      y_ += delta * h_;
+      break;
+    }
+  }
+  warm_exponent_ = 0.0;  // mu_ is about to hold the barrier method's multipliers
+  if (start != DualStatus::converged) {
+    // None with a margin (e.g. a 1e15 moment arm that needs an activation of 1e-16): the
+    // Σ y² answer on the whole box moved just inside it, off M y = b; the barrier method's
+    // first steps restore the torques.
+    const DualStatus full = newton_.solve(*matrix_, b_, 2.0, h_, false, mu_, y_);
+    solution_.iterations += newton_.iterations();
+    if (full == DualStatus::infeasible) {
+      solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+      ray_ = row_.cwiseProduct(mu_);
+      report_unsolved(problem, "the Σ a² Newton method (the barrier method's start) found the request infeasible",
+                      &ray_);
+      return;
+    }
+    y_ = (1.0 - interior_margins[0]) * y_ + (0.5 * interior_margins[0]) * h_;
+  }
+  const BarrierStatus status = barrier_.solve(*matrix_, b_, p, h_, y_, mu_);
+  solution_.iterations += barrier_.iterations();
+  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+  nu_ = row_.cwiseProduct(mu_);  // ν of Σ (κ a / β)^p
+  if (check_power(problem, p, log_scale, barrier_.beta())) return;
+  if (cross_over(problem, p, log_scale)) return;
   char why[220];
   std::snprintf(why, sizeof why,
-                "the primal Newton method %s after %d iterations with torque residual %.2g and KKT "
-                "residual %.2g (tolerances %.0e, %.0e)",
-                status == PrimalStatus::converged ? "converged" : "stalled", primal_.iterations(),
+                "the barrier method %s after %d Newton steps, then the active-set finish left "
+                "torque residual %.2g and KKT residual %.2g (tolerances %.0e, %.0e)",
+                status == BarrierStatus::converged ? "converged" : "stalled", barrier_.iterations(),
                 solution_.check.torque, solution_.check.optimality, settings.tolerances.torque,
                 settings.tolerances.kkt);
   report_unsolved(problem, why, nullptr);
+}
+
+bool ActivationSolver::cross_over(const ActivationProblem& problem, double p, double log_scale) {
+  // A muscle whose optimum is 0 with a vanishing bound multiplier (the shoulder girdle's, whose
+  // muscles can only cancel each other about SC when SC is asked for no torque) approaches its
+  // bound only as τ^(1/p) on the central path: for p = 6 it stalls at 1e-4 of the largest
+  // activation. The barrier's point names the face instead, and the primal active-set method
+  // finishes on it: activations below a fraction of the largest start at 0, from the smallest
+  // fraction up, each face checked; then the active-set method from the first, free to release
+  // bounds.
+  const double largest = y_.maxCoeff();
+  barrier_point_ = y_;
+  primal_.release_bounds = false;
+  bool solved = false;
+  for (double snap : crossover_snaps) {
+    for (Eigen::Index i = 0; i < muscles_; ++i) {
+      y_[i] = barrier_point_[i];
+      if (y_[i] <= snap * largest) y_[i] = 0.0;
+      else if (h_[i] - y_[i] <= snap * h_[i]) y_[i] = h_[i];
+    }
+    if ((solved = solve_primal(problem, p, log_scale))) break;
+  }
+  primal_.release_bounds = true;
+  if (!solved) {
+    for (Eigen::Index i = 0; i < muscles_; ++i)
+      y_[i] = barrier_point_[i] <= crossover_snaps[0] * largest ? 0.0 : barrier_point_[i];
+    solved = solve_primal(problem, p, log_scale);
+  }
+  return solved;
 }
 
 void ActivationSolver::solve_linear(const ActivationProblem& problem, double log_scale) {

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "sinew/optimisation/barrier_method.hpp"
 #include "sinew/optimisation/certificates.hpp"
 #include "sinew/optimisation/dense_lp.hpp"
 #include "sinew/optimisation/dual_newton.hpp"
@@ -39,28 +40,34 @@ struct ActivationSolverSettings {
   // than this, relative to the torque scale max_j (|τ_j| + Σ_i |A_ji| a_i).
   double failing_axis_tolerance = 1e-6;
   // Exponents up to this are solved on the dual (fast, warm-started); above it, or when the
-  // dual's answer fails its check, by the primal Newton method (primal_newton.hpp).
+  // dual's answer fails its check, by the barrier method (barrier_method.hpp).
   double dual_exponent_limit = 3.0;
   ClaimTolerances tolerances;
 };
 
 class ActivationSolver {
  public:
-  ActivationSolver(int axes, int muscles);
+  // inequalities: the number of rows of G a <= g the problems carry (0: none; a problem must
+  // have either none or exactly this many).
+  ActivationSolver(int axes, int muscles, int inequalities = 0);
 
   // Solves (sizes must match the constructor's). Infeasible requests come back with status
   // infeasible, the failing axes, the nearest achievable torques and, in activations, the
   // box activations that produce them: never a solution.
   const ActivationSolution& solve(const ActivationProblem& problem);
   const ActivationSolution& solution() const { return solution_; }
-  void reset_warm_start() { warm_exponent_ = 0.0; }
+  void reset_warm_start() { warm_exponent_ = stable_warm_exponent_ = 0.0; }
 
   DualNewtonSettings& newton_settings() { return newton_.settings; }
+  BarrierMethod& barrier_method() { return barrier_; }
   ActivationSolverSettings settings;
 
  private:
   void solve_power(const ActivationProblem& problem, double p, double log_scale);
-  void solve_primal(const ActivationProblem& problem, double p, double log_scale);
+  bool solve_primal(const ActivationProblem& problem, double p, double log_scale);
+  void solve_barrier(const ActivationProblem& problem, double p, double log_scale);
+  // From an unfinished barrier point (y_, mu_): the primal method on the faces it suggests.
+  bool cross_over(const ActivationProblem& problem, double p, double log_scale);
   void solve_linear(const ActivationProblem& problem, double log_scale);
   void solve_min_max(const ActivationProblem& problem);
   // M = diag(row) A diag(1/κ), b = row τ, h = κ upper: the dual's and primal's scaled units.
@@ -71,18 +78,31 @@ class ActivationSolver {
   // the solver's own ray) checks out, else not_converged with `why` in the reason.
   void report_unsolved(const ActivationProblem& problem, const char* why, const Eigen::VectorXd* ray);
   void set_reason(const char* format, ...);
+  // With G a <= g (activation_solver_inequalities.cpp): the dual method over the stacked rows
+  // [A; G], the inequality multipliers kept of one sign; power costs with p up to
+  // dual_exponent_limit.
+  void solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale);
+  bool check_with_inequalities(const ActivationProblem& problem, double p, double log_scale);
 
   int axes_, muscles_;
   DualNewton newton_;
   PrimalNewton primal_;
+  BarrierMethod barrier_;
   DenseLp linear_lp_;   // Σ κ a (p = 1)
   DenseLp min_max_lp_;  // rows: A a = τ, w_i a_i - t + s_i = 0; cols: a, t, s
   Eigen::MatrixXd min_max_e_, scaled_;
   Eigen::VectorXd min_max_b_, min_max_duals_, min_max_c_, min_max_lower_, min_max_upper_;
   Eigen::VectorXd kappa_, row_, b_, h_, y_, torque_units_, mu_, nu_, ray_, residual_;
-  Eigen::VectorXd ones_, zeros_, upper_, nearest_a_;
+  Eigen::VectorXd ones_, zeros_, upper_, nearest_a_, shrunk_b_, shrunk_h_, barrier_point_;
   const Eigen::MatrixXd* matrix_ = nullptr;  // M: the problem's A or scaled_
   double warm_exponent_ = 0.0;  // the exponent nu_ belongs to (0: no warm start)
+  // With inequalities: [A; G] in the problem's units and scaled, their right-hand sides, row
+  // factors, multipliers (ν of the stacked rows, problem units), and their warm start.
+  int inequalities_;
+  DualNewton stable_newton_;
+  Eigen::MatrixXd stacked_, stacked_scaled_;
+  Eigen::VectorXd stacked_rhs_, stacked_b_, stacked_row_, stacked_units_, stacked_mu_, stacked_nu_;
+  double stable_warm_exponent_ = 0.0;
   ActivationSolution solution_;
 };
 
