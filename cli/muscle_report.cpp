@@ -67,7 +67,7 @@ void lines_json(JsonWriter& json, const Model& model, const Data& data) {
     json.begin_object()
         .key("name").value(ob.name)
         .key("body").value(model.bodies[ob.body].name)
-        .key("shape").value(ob.shape == ObstacleShape::sphere ? "sphere" : "cylinder")
+        .key("shape").value(to_string(ob.shape))
         .key("radius").value(ob.radius)
         .key("length").value(ob.length)
         .key("centre").vector(t.translation)

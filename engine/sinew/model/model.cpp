@@ -36,6 +36,16 @@ int find_by_name(const Items& items, const std::string& name) {
 }
 }  // namespace
 
+const char* to_string(ObstacleShape shape) {
+  switch (shape) {
+    case ObstacleShape::sphere: return "sphere";
+    case ObstacleShape::cylinder: return "cylinder";
+    case ObstacleShape::ellipsoid: return "ellipsoid";
+    case ObstacleShape::torus: return "torus";
+  }
+  return "unknown";
+}
+
 int Model::body_index(const std::string& n) const { return find_by_name(bodies, n); }
 int Model::joint_index(const std::string& n) const { return find_by_name(joints, n); }
 int Model::coordinate_index(const std::string& n) const { return find_by_name(coordinates, n); }

@@ -139,21 +139,30 @@ struct Glenoid {
   double half_angle_z = 0.0;       // rad, anterior-posterior half-angle
 };
 
-enum class ObstacleShape { sphere, cylinder };
+enum class ObstacleShape { sphere, cylinder, ellipsoid, torus };
+const char* to_string(ObstacleShape shape);
 
 // A wrapping obstacle fixed to a body. Its frame (body_T_obstacle) has its origin at the
-// centre; a cylinder's axis is the frame's z axis and its length is centred on the origin.
+// centre; a cylinder's axis is the frame's z axis and its length is centred on the origin;
+// an ellipsoid's semi-axes lie along the frame's x, y, z; a torus's axis is the frame's z
+// axis and its ring lies in the frame's x-y plane.
 struct Obstacle {
   std::string name;
   int body = -1;
   ObstacleShape shape = ObstacleShape::sphere;
   Transform body_T_obstacle;
-  double radius = 0.0;             // m
+  double radius = 0.0;             // m; tori: the tube's radius (OpenSim inner_radius); unused
+                                   // for ellipsoids
   double length = 0.0;             // m, cylinders only
   // Cylinders: the side of the axis the line must pass on, a unit vector in the obstacle's
   // x-y plane (e.g. +x); zero = no side preference (wrap only where the straight line
-  // would enter the cylinder, the shorter way round).
+  // would enter the cylinder, the shorter way round). Ellipsoids: any unit vector, the side
+  // of the centre the line must pass on; tori: in the x-y plane, the half of the ring the
+  // line bears on (docs/wrapping.md).
   Vec3 side = Vec3::Zero();
+  Vec3 radii = Vec3::Zero();       // m, ellipsoids: semi-axes along the frame's x, y, z
+  double ring_radius = 0.0;        // m, tori: radius of the tube's centre circle (OpenSim
+                                   // outer_radius), > radius
 };
 
 struct PathPoint {

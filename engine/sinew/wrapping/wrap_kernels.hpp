@@ -1,6 +1,7 @@
 #pragma once
 // Single-obstacle wrapping kernels (SPEC §2, seed ch. 5). Pure functions of values, in the
-// obstacle's frame: centre at the origin, a cylinder's axis along z, its length centred on 0.
+// obstacle's frame: centre at the origin, a cylinder's axis along z, its length centred on 0,
+// an ellipsoid's semi-axes along x, y, z, a torus's axis along z with its ring in z = 0.
 // The line is a frictionless string: the result is the shortest path from origin to
 // insertion that does not enter the obstacle (tangent segment, surface geodesic, tangent
 // segment), with exact geometry kept for derivatives and sampled only for drawing.
@@ -17,6 +18,8 @@ enum class WrapStatus {
   beyond_ends,      // cylinder: the wrap would touch only beyond the ends; left straight, and
                     // the straight segment may cut the end region
   endpoint_inside,  // origin or insertion inside the obstacle: no tangent exists; left straight
+  not_converged,    // ellipsoid, torus: the geodesic solve failed; left straight (never seen in
+                    // the random tests, reported rather than returned half-solved)
 };
 
 struct WrapResult {
@@ -24,8 +27,13 @@ struct WrapResult {
   Vec3 entry = Vec3::Zero();    // m, obstacle frame: first contact T_o (= origin if not wrapped)
   Vec3 exit = Vec3::Zero();     // m, obstacle frame: last contact T_i (= insertion if not wrapped)
   Vec3 axis = Vec3::UnitZ();    // unit, obstacle frame: the surface path turns right-handed
-                                // about it from entry to exit (sphere: plane normal; cylinder ±z)
-  double arc_angle = 0.0;       // rad >= 0, turned about `axis` from entry to exit
+                                // about it from entry to exit (sphere: plane normal; cylinder ±z;
+                                // ellipsoid, torus: normal of the entry and exit directions, the
+                                // sense only: the geodesic does not turn about a fixed axis)
+  double arc_angle = 0.0;       // rad >= 0, turned about `axis` from entry to exit (0 for the
+                                // ellipsoid and torus, whose geodesic sample_wrap re-integrates)
+  Vec3 tangent = Vec3::Zero();  // unit, obstacle frame: direction of the path at the entry
+                                // (ellipsoid, torus: the geodesic's initial direction)
   double surface_length = 0.0;  // m, great-circle arc or helix length
   double length = 0.0;          // m, origin to insertion along the path
 
@@ -45,11 +53,29 @@ WrapResult wrap_sphere(const Vec3& origin, const Vec3& insertion, double radius)
 WrapResult wrap_cylinder(const Vec3& origin, const Vec3& insertion, double radius, double length,
                          const Vec3& side);
 
+// Ellipsoid with semi-axes `radii` along x, y, z (docs/wrapping.md). The surface path is the
+// geodesic between two tangent segments, solved by Newton's method on a shooting problem,
+// started from `warm` when it is a wrapped result of the same line (the previous evaluation)
+// and otherwise from the planar wrap through the centre. `side`: unit vector, the side the
+// line must pass the ellipsoid on (OpenSim's quadrant), or zero for none.
+WrapResult wrap_ellipsoid(const Vec3& origin, const Vec3& insertion, const Vec3& radii, const Vec3& side,
+                          const WrapResult* warm = nullptr);
+
+// Torus about z with its tube's centre circle of radius `ring_radius` in z = 0 and tube radius
+// `tube_radius` < ring_radius (OpenSim's WrapTorus outer_radius and inner_radius). The line
+// passes through the hole and bears on the inner side of the tube (docs/wrapping.md).
+// `side`: unit vector in the x-y plane, the half of the ring the line bears on, or zero.
+WrapResult wrap_torus(const Vec3& origin, const Vec3& insertion, double ring_radius, double tube_radius,
+                      const Vec3& side, const WrapResult* warm = nullptr);
+
 // Appends `count` (>= 2) points of the surface part of a wrapped result, entry to exit,
 // obstacle frame. For drawing only; nothing is appended when the result is not wrapped.
+// Sphere and cylinder only: the ellipsoid's and torus's geodesics need the surface
+// (sample_wrap(PlacedObstacle, ...) in wrap_path.hpp).
 void sample_wrap(const WrapResult& result, int count, std::vector<Vec3>& out);
 
-// The surface point a fraction t in [0, 1] along the wrapped result (seed eqs. 5.9, 5.22).
+// The surface point a fraction t in [0, 1] along the wrapped result (seed eqs. 5.9, 5.22);
+// sphere and cylinder only.
 Vec3 wrap_point_at(const WrapResult& result, double t);
 
 }  // namespace sinew

@@ -42,6 +42,7 @@ LineStatus severity(WrapStatus s) {
     case WrapStatus::degenerate: return LineStatus::degenerate;
     case WrapStatus::beyond_ends: return LineStatus::beyond_ends;
     case WrapStatus::endpoint_inside: return LineStatus::endpoint_inside;
+    case WrapStatus::not_converged: return LineStatus::not_converged;
     default: return LineStatus::ok;
   }
 }
@@ -121,7 +122,7 @@ void wrap_lines(const Model& model, Data& data) {
         ObstacleWrap& ow = st.obstacles[slot++];
         const Obstacle& ob = model.obstacles[e.obstacle];
         ow.obstacle = e.obstacle;
-        ow.placed = {ob.shape, ob.radius, ob.length, ob.side, data.world_T_obstacle[e.obstacle]};
+        ow.placed = {ob.shape, ob.radius, ob.length, ob.side, data.world_T_obstacle[e.obstacle], ob.radii, ob.ring_radius};
         continue;
       }
       if (!on_path(e.via, data)) continue;  // a conditional point off the path does not split it
@@ -166,7 +167,7 @@ void sample_line(const Model& model, const Data& data, int line, int points_per_
       if (ow.obstacle != c.obstacle || !ow.result.wrapped()) continue;
       if ((ow.placed.world_T_obstacle * ow.result.entry - c.point).squaredNorm() > 0.0) continue;
       const std::size_t begin = out.size();
-      sample_wrap(ow.result, points_per_obstacle, out);
+      sample_wrap(ow.placed, ow.result, points_per_obstacle, out);
       for (std::size_t p = begin; p < out.size(); ++p) out[p] = ow.placed.world_T_obstacle * out[p];
       break;
     }

@@ -7,14 +7,33 @@
 
 #include <Eigen/LU>
 
+#include "sinew/wrapping/surface_geodesic.hpp"
+
 namespace sinew {
 
-WrapResult wrap_placed(const PlacedObstacle& ob, const Vec3& from, const Vec3& to) {
+WrapResult wrap_placed(const PlacedObstacle& ob, const Vec3& from, const Vec3& to, const WrapResult* warm) {
   const Mat3& rot = ob.world_T_obstacle.rotation;
   const Vec3& t = ob.world_T_obstacle.translation;
   const Vec3 a = rot.transpose() * (from - t), b = rot.transpose() * (to - t);  // obstacle frame
-  if (ob.shape == ObstacleShape::sphere) return wrap_sphere(a, b, ob.radius);
-  return wrap_cylinder(a, b, ob.radius, ob.length, ob.side);
+  switch (ob.shape) {
+    case ObstacleShape::sphere: return wrap_sphere(a, b, ob.radius);
+    case ObstacleShape::cylinder: return wrap_cylinder(a, b, ob.radius, ob.length, ob.side);
+    case ObstacleShape::ellipsoid: return wrap_ellipsoid(a, b, ob.radii, ob.side, warm);
+    case ObstacleShape::torus: return wrap_torus(a, b, ob.ring_radius, ob.radius, ob.side, warm);
+  }
+  return {};
+}
+
+double obstacle_scale(const PlacedObstacle& ob) {
+  return ob.shape == ObstacleShape::ellipsoid ? ob.radii.minCoeff() : ob.radius;
+}
+
+void sample_wrap(const PlacedObstacle& ob, const WrapResult& w, int count, std::vector<Vec3>& out) {
+  if (!w.wrapped()) return;
+  if (ob.shape == ObstacleShape::sphere || ob.shape == ObstacleShape::cylinder) return sample_wrap(w, count, out);
+  const SmoothSurface surface = ob.shape == ObstacleShape::ellipsoid ? SmoothSurface::ellipsoid(ob.radii)
+                                                                    : SmoothSurface::torus(ob.ring_radius, ob.radius);
+  sample_geodesic(surface, w.entry, w.tangent, w.surface_length, count, out);
 }
 
 namespace {
@@ -92,13 +111,14 @@ bool difference_jacobian(const Vec3& start, const Vec3& end, std::span<const Pla
     const Vec3 prev = j > 0 ? Vec3(x.segment<3>(6 * (j - 1))) : start;
     const Vec3 next = j + 1 < p ? Vec3(x.segment<3>(6 * j + 3)) : end;
     const Vec3 entry = ob.world_T_obstacle * base[a[j]].entry, exit = ob.world_T_obstacle * base[a[j]].exit;
-    const double h = kJacobianStep * ob.radius;
+    const double h = kJacobianStep * obstacle_scale(ob);
     for (int side = 0; side < 2; ++side) {  // 0: vary prev, 1: vary next
       if ((side == 0 && j == 0) || (side == 1 && j + 1 == p)) continue;
       const int col = side == 0 ? 6 * (j - 1) : 6 * j + 3;
       for (int c = 0; c < 3; ++c) {
         const Vec3 d = Vec3::Unit(c) * h;
-        const WrapResult w = side == 0 ? wrap_placed(ob, prev + d, next) : wrap_placed(ob, prev, next + d);
+        const WrapResult* warm = &base[a[j]];
+        const WrapResult w = side == 0 ? wrap_placed(ob, prev + d, next, warm) : wrap_placed(ob, prev, next + d, warm);
         if (!w.wrapped()) return false;
         if (j > 0) jac.block<3, 1>(6 * (j - 1) + 3, col + c) += (ob.world_T_obstacle * w.entry - entry) / h;
         if (j + 1 < p) jac.block<3, 1>(6 * j, col + c) += (ob.world_T_obstacle * w.exit - exit) / h;
@@ -126,7 +146,7 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
   SubpathSolve solve;
   if (n == 0) return solve;
   if (n == 1) {  // no neighbours to iterate with: the kernel is exact in one call
-    res[0] = wrap_placed(obs[0], start, end);
+    res[0] = wrap_placed(obs[0], start, end, &res[0]);
     solve.sweeps = 1;
     return solve;
   }
@@ -152,7 +172,7 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
     for (int step = 0; step < n; ++step) {
       const int k = jacobi || gs % 2 == 0 ? step : n - 1 - step;
       // Jacobi: res is not updated within the pass, so every kernel sees the same x.
-      const WrapResult w = wrap_placed(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res));
+      const WrapResult w = wrap_placed(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k]);
       if (w.wrapped() != res[k].wrapped()) switched = true;
       else if (w.wrapped()) moved = std::max({moved, (w.entry - res[k].entry).norm(), (w.exit - res[k].exit).norm()});
       if (jacobi) next[k] = w;
@@ -247,7 +267,7 @@ bool verified(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle
   const int n = static_cast<int>(obs.size());
   WrapResult next[kMaxSubpathObstacles];
   for (int k = 0; k < n; ++k) {
-    next[k] = wrap_placed(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res));
+    next[k] = wrap_placed(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k]);
     if (next[k].wrapped() != res[k].wrapped()) return false;
     if (next[k].wrapped() && std::max((next[k].entry - res[k].entry).norm(), (next[k].exit - res[k].exit).norm()) >
                                  kTangentTolerance)

@@ -9,6 +9,7 @@
 // differences of the kernels once, then kept up to date by Broyden updates across
 // evaluations (SubpathJacobian), so a warm evaluation costs a few kernel calls per obstacle.
 #include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -37,14 +38,26 @@ inline constexpr int kMaxSubpathUnknowns = 6 * (kMaxSubpathObstacles - 1);
 // An obstacle placed in the world for this evaluation.
 struct PlacedObstacle {
   ObstacleShape shape = ObstacleShape::sphere;
-  double radius = 0.0;              // m
+  double radius = 0.0;              // m; tori: tube radius
   double length = 0.0;              // m, cylinders
-  Vec3 side = Vec3::Zero();         // obstacle frame, cylinders
+  Vec3 side = Vec3::Zero();         // obstacle frame, cylinders, ellipsoids, tori
   Transform world_T_obstacle;
+  Vec3 radii = Vec3::Zero();        // m, ellipsoids
+  double ring_radius = 0.0;         // m, tori
 };
 
 // The kernel for one placed obstacle between two world points; the result is in its frame.
-WrapResult wrap_placed(const PlacedObstacle& obstacle, const Vec3& from_world, const Vec3& to_world);
+// `warm`: the obstacle's previous result on this line, which the iterative kernels
+// (ellipsoid, torus) start from; the closed-form ones ignore it.
+WrapResult wrap_placed(const PlacedObstacle& obstacle, const Vec3& from_world, const Vec3& to_world,
+                       const WrapResult* warm = nullptr);
+
+// Length scale of an obstacle (m): its radius, or an ellipsoid's smallest semi-axis.
+double obstacle_scale(const PlacedObstacle& obstacle);
+
+// Appends `count` (>= 2) points of the surface part of a wrapped result, entry to exit, in
+// the obstacle's frame; drawing only (the ellipsoid's and torus's geodesics re-integrated).
+void sample_wrap(const PlacedObstacle& obstacle, const WrapResult& result, int count, std::vector<Vec3>& out);
 
 enum class PathStatus { converged, not_converged };
 

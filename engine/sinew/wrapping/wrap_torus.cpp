@@ -1,0 +1,126 @@
+// Torus kernel (OpenSim's WrapTorus semantics, docs/wrapping.md): the line passes through the
+// hole and bears on the inner side of the tube. OpenSim puts a cylinder of the tube's radius
+// tangent to the ring where the line passes nearest it, permitted side towards the axis;
+// here the path is the geodesic on the torus itself, started from that circle wrap in the
+// meridional plane.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sinew/wrapping/surface_geodesic.hpp"
+#include "sinew/wrapping/wrap_kernels.hpp"
+
+namespace sinew {
+
+namespace {
+
+WrapResult straight(const Vec3& o, const Vec3& i, WrapStatus status) {
+  WrapResult w;
+  w.status = status;
+  w.entry = o;
+  w.exit = i;
+  w.length = (i - o).norm();
+  return w;
+}
+
+// Samples of the segment when looking for its deepest point in the tube; each sampled local
+// minimum is then refined by Newton's method, so only two minima closer than 1/32 of the
+// segment could be missed.
+constexpr int kSegmentSamples = 32;
+
+// Does the segment o→i enter the solid torus? g(t) = (ρ − R)² + z² − r² along it.
+bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube) {
+  const Vec3 d = i - o;
+  auto g = [&](double t) {
+    const Vec3 x = o + t * d;
+    const double rho = std::hypot(x.x(), x.y());
+    return (rho - ring) * (rho - ring) + x.z() * x.z() - tube * tube;
+  };
+  double values[kSegmentSamples + 1];
+  for (int k = 0; k <= kSegmentSamples; ++k) {
+    values[k] = g(static_cast<double>(k) / kSegmentSamples);
+    if (values[k] < 0.0) return true;
+  }
+  const double dxy = d.x() * d.x() + d.y() * d.y();
+  for (int k = 1; k < kSegmentSamples; ++k) {
+    if (!(values[k] <= values[k - 1] && values[k] <= values[k + 1])) continue;
+    // Newton on g'(t) = 0 inside the bracket [t_{k-1}, t_{k+1}].
+    const double lo = (k - 1.0) / kSegmentSamples, hi = (k + 1.0) / kSegmentSamples;
+    double t = static_cast<double>(k) / kSegmentSamples;
+    for (int it = 0; it < 30; ++it) {
+      const Vec3 x = o + t * d;
+      const double rho = std::max(std::hypot(x.x(), x.y()), 1e-300);
+      const double radial = x.x() * d.x() + x.y() * d.y();
+      const double g1 = 2.0 * x.dot(d) - 2.0 * ring * radial / rho;
+      const double g2 = 2.0 * d.squaredNorm() - 2.0 * ring * (dxy / rho - radial * radial / (rho * rho * rho));
+      const double next = g2 > 0.0 ? std::clamp(t - g1 / g2, lo, hi) : (g1 > 0.0 ? lo : hi);
+      if (std::abs(next - t) < 1e-15) break;
+      t = next;
+    }
+    if (g(t) < 0.0) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, const Vec3& side, const WrapResult* warm) {
+  const SmoothSurface surface = SmoothSurface::torus(ring, tube);
+  if (surface.level(o) <= 0.0 || surface.level(i) <= 0.0) return straight(o, i, WrapStatus::endpoint_inside);
+  const bool enters = segment_enters_torus(o, i, ring, tube);
+  // Only a line from one side of the ring's plane to the other can pass through the hole;
+  // otherwise the torus does not act (beyond_ends if the segment cuts the tube).
+  if ((o.z() >= 0.0) == (i.z() >= 0.0)) return straight(o, i, enters ? WrapStatus::beyond_ends : WrapStatus::straight);
+  const Vec3 cross = o + (o.z() / (o.z() - i.z())) * (i - o);  // where the line meets z = 0
+  const double rho = std::hypot(cross.x(), cross.y());
+  const bool has_side = side.x() != 0.0 || side.y() != 0.0;
+  // The line bears on the tube at the ring's angle where it crosses the plane (its nearest
+  // part of the tube). With a side, the torus acts only on the permitted half of the ring
+  // (OpenSim's quadrant picks the half whose centre-circle point is used): a line crossing
+  // the other half is left straight, beyond_ends if it cuts the tube there.
+  double angle = std::atan2(cross.y(), cross.x());
+  bool degenerate = false;
+  if (rho <= kCollinearTolerance * ring) {  // through the axis: no nearest part
+    angle = has_side ? std::atan2(side.y(), side.x()) : 0.0;
+    degenerate = !has_side;
+  } else if (has_side && cross.x() * side.x() + cross.y() * side.y() < 0.0) {
+    return straight(o, i, enters ? WrapStatus::beyond_ends : WrapStatus::straight);
+  }
+  // Straight when it passes through the hole clear of the tube; a line crossing the plane
+  // beyond the ring is held through the hole (OpenSim's cylinder with its side to the axis).
+  if (!enters && rho < ring) return straight(o, i, WrapStatus::straight);
+
+  WrapResult w;
+  bool solved = false;
+  if (warm != nullptr && warm->wrapped() && warm->surface_length > 0.0 &&
+      std::cos(std::atan2(warm->entry.y(), warm->entry.x()) - angle) > 0.0)
+    solved = solve_surface_wrap(surface, o, i, warm->entry, warm->surface_length, w);
+  if (!solved) {
+    // Start: the circle wrap in the meridional plane at `angle` (coordinates u along the
+    // ring's radius, v = z), round the inner side of the tube (u < R), as OpenSim's cylinder.
+    const Vec3 e(std::cos(angle), std::sin(angle), 0.0);
+    const double sense = o.z() > 0.0 ? 1.0 : -1.0;  // top → inner side → bottom is +v-ccw
+    const double ou = o.dot(e) - ring, ov = o.z(), iu = i.dot(e) - ring, iv = i.z();
+    double ro = std::hypot(ou, ov), ri = std::hypot(iu, iv);
+    // A point whose projection falls within the tube's circle has no tangent in this plane:
+    // start from a circle point instead (a guess only).
+    const double r_min = 1.05 * tube;
+    const double eou = ro > 0.0 ? ou / ro : 0.0, eov = ro > 0.0 ? ov / ro : sense;
+    const double eiu = ri > 0.0 ? iu / ri : 0.0, eiv = ri > 0.0 ? iv / ri : -sense;
+    ro = std::max(ro, r_min);
+    ri = std::max(ri, r_min);
+    const double lo = std::sqrt(ro * ro - tube * tube), li = std::sqrt(ri * ri - tube * tube);
+    const double theta_o = std::atan2(eov, eou), theta_i = std::atan2(eiv, eiu);
+    double turned = sense * (theta_i - theta_o);
+    turned -= 2.0 * std::numbers::pi * std::floor(turned / (2.0 * std::numbers::pi));
+    const double arc = std::max(0.05, turned - std::atan2(lo, tube) - std::atan2(li, tube));
+    const double entry_angle = theta_o + sense * std::atan2(lo, tube);
+    const Vec3 entry = (ring + tube * std::cos(entry_angle)) * e + tube * std::sin(entry_angle) * Vec3::UnitZ();
+    solved = solve_surface_wrap(surface, o, i, entry, tube * arc, w);
+  }
+  if (!solved) return straight(o, i, WrapStatus::not_converged);
+  w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
+  return w;
+}
+
+}  // namespace sinew
