@@ -35,6 +35,34 @@ void BM_WrapCylinder(benchmark::State& state) {
 }
 BENCHMARK(BM_WrapCylinder);
 
+// Ellipsoid of the humeral head's size (semi-axes 2.4, 2.0, 2.8 cm), the line sliding over
+// it. Cold: every call starts from the planar guesses; warm: from the previous call's result
+// (as along a motion).
+void BM_WrapEllipsoid(benchmark::State& state) {
+  const bool warm = state.range(0) != 0;
+  int k = 0;
+  const Vec3 radii(0.024, 0.020, 0.028), i(-0.06, 0.004, 0.01);
+  WrapResult w = wrap_ellipsoid(moving(Vec3(0.07, 0.0, 0.0), 0, 0.004), i, radii, Vec3::Zero());
+  for (auto _ : state) {
+    w = wrap_ellipsoid(moving(Vec3(0.07, 0.0, 0.0), k++, 0.004), i, radii, Vec3::Zero(), warm ? &w : nullptr);
+    benchmark::DoNotOptimize(w);
+  }
+}
+BENCHMARK(BM_WrapEllipsoid)->Arg(0)->Arg(1)->ArgName("warm");
+
+// MoBL-ARMS's Delt3 torus (outer 6 cm, inner 4 cm) with the line through its hole.
+void BM_WrapTorus(benchmark::State& state) {
+  const bool warm = state.range(0) != 0;
+  int k = 0;
+  const Vec3 i(0.05, 0.005, -0.08);
+  WrapResult w = wrap_torus(moving(Vec3(0.0, 0.0, 0.08), 0, 0.005), i, 0.06, 0.04, Vec3::Zero());
+  for (auto _ : state) {
+    w = wrap_torus(moving(Vec3(0.0, 0.0, 0.08), k++, 0.005), i, 0.06, 0.04, Vec3::Zero(), warm ? &w : nullptr);
+    benchmark::DoNotOptimize(w);
+  }
+}
+BENCHMARK(BM_WrapTorus)->Arg(0)->Arg(1)->ArgName("warm");
+
 PlacedObstacle placed(ObstacleShape shape, const Vec3& c, const Mat3& rot, double r, double len, const Vec3& side) {
   return {shape, r, len, side, Transform{rot, c}};
 }

@@ -205,3 +205,56 @@ TEST(LoadModel, GlenoidMistakesAreRefused) {
 
 }  // namespace
 }  // namespace sinew
+
+namespace sinew {
+namespace {
+
+// The default model with `entries` inserted at the head of its obstacle list.
+std::string with_obstacles(const std::string& entries) { return edited("obstacles:\n", "obstacles:\n" + entries); }
+
+TEST(LoadModelObstacles, EllipsoidAndTorusLoad) {
+  const Model m = load_model_text(
+      with_obstacles("  - {name: head, body: humerus, shape: ellipsoid, centre: [0, 0, 0], radii: [0.02, 0.025, 0.03],\n"
+                     "     rotation: [[0, -1, 0], [1, 0, 0], [0, 0, 1]], side: [1, 0, 0]}\n"
+                     "  - {name: ring, body: humerus, shape: torus, centre: [0, 0.1, 0], axis: [0, 1, 0],\n"
+                     "     ring_radius: 0.06, tube_radius: 0.04, side: [1, 0, 0]}\n"),
+      "edited.yaml");
+  const Obstacle& e = m.obstacles[0];
+  EXPECT_EQ(e.shape, ObstacleShape::ellipsoid);
+  EXPECT_NEAR((e.radii - Vec3(0.02, 0.025, 0.03)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((e.side - Vec3(0, -1, 0)).norm(), 0.0, 1e-15);  // body +x is the frame's −y
+  const Obstacle& t = m.obstacles[1];
+  EXPECT_EQ(t.shape, ObstacleShape::torus);
+  EXPECT_DOUBLE_EQ(t.ring_radius, 0.06);
+  EXPECT_DOUBLE_EQ(t.radius, 0.04);
+  EXPECT_NEAR((t.body_T_obstacle.rotation.col(2) - Vec3(0, 1, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((t.body_T_obstacle.rotation.col(0) - Vec3(1, 0, 0)).norm(), 0.0, 1e-15);
+}
+
+TEST(LoadModelObstacles, BadShapesAreRefusedNamingTheField) {
+  const std::string head = "  - {name: head, body: humerus, shape: ellipsoid, centre: [0, 0, 0], ";
+  const std::string ring = "  - {name: ring, body: humerus, shape: torus, centre: [0, 0, 0], axis: [0, 0, 1], ";
+  const struct {
+    std::string entry, field, words;
+  } cases[] = {
+      {head + "radii: [0.02, 0, 0.03]}\n", "obstacles.head.radii", "positive"},
+      {head + "radii: [0.02, 0.02]}\n", "obstacles.head.radii", ""},
+      {head + "radius: 0.02}\n", "obstacles.head.radius", "no such field"},
+      {head + "radii: [0.02, 0.02, 0.02], side: [0, 0, 0]}\n", "obstacles.head.side", "zero"},
+      {ring + "ring_radius: 0.04, tube_radius: 0.04}\n", "obstacles.ring.tube_radius", "smaller than ring_radius"},
+      {ring + "ring_radius: 0.06}\n", "obstacles.ring.tube_radius", ""},
+      {ring + "ring_radius: 0.06, tube_radius: 0.02, length: 1}\n", "obstacles.ring.length", "no such field"},
+      {"  - {name: cone, body: humerus, shape: torsu, centre: [0, 0, 0]}\n", "obstacles.cone.shape", "torus"},
+  };
+  for (const auto& c : cases) {
+    const std::string text = with_obstacles(c.entry);
+    const Refusal r = refusal(text);
+    EXPECT_EQ(r.field, c.field) << c.entry;
+    EXPECT_EQ(r.line, line_of(text, c.entry.substr(0, 20))) << c.entry;
+    EXPECT_NE(r.message.find(c.words), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("edited.yaml"), std::string::npos) << r.message;
+  }
+}
+
+}  // namespace
+}  // namespace sinew

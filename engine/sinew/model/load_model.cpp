@@ -1,6 +1,7 @@
 // Model file loader: YAML text -> validated Model in SI units (docs/model_file.md).
 #include "sinew/model/load_model.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include "sinew/input_limits.hpp"
@@ -339,7 +340,9 @@ class Loader {
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       std::string field = "obstacles[" + std::to_string(i) + "]";
-      r_.allow_only(n, {"name", "body", "shape", "centre", "radius", "axis", "length", "side"}, field);
+      r_.allow_only(n, {"name", "body", "shape", "centre", "radius", "axis", "length", "side", "radii", "rotation",
+                        "ring_radius", "tube_radius"},
+                    field);
       Obstacle o;
       o.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "obstacles." + o.name;
@@ -348,17 +351,19 @@ class Loader {
       const YAML::Node shape = r_.require(n, "shape", field);
       const std::string s = r_.text(shape, field + ".shape");
       o.body_T_obstacle.translation = r_.vec3(r_.require(n, "centre", field), field + ".centre", u_.length, limits::kPosition);
-      o.radius = r_.number(r_.require(n, "radius", field), field + ".radius", u_.length, limits::kSize);
-      if (s == "sphere") {
-        o.shape = ObstacleShape::sphere;
-        for (const char* k : {"axis", "length", "side"})
-          if (n[k]) r_.fail(n[k], field + "." + k, "only cylinders have this field");
-      } else if (s == "cylinder") {
-        o.shape = ObstacleShape::cylinder;
-        o.length = r_.number(r_.require(n, "length", field), field + ".length", u_.length, limits::kSize);
+      // Fields each shape takes besides name, body, shape and centre.
+      auto only = [&](std::initializer_list<const char*> own) {
+        for (const char* k : {"radius", "axis", "length", "side", "radii", "rotation", "ring_radius", "tube_radius"})
+          if (n[k] && std::find_if(own.begin(), own.end(), [&](const char* o) { return std::string(o) == k; }) == own.end())
+            r_.fail(n[k], field + "." + k, "a " + s + " has no such field");
+      };
+      auto size = [&](const char* key) {
+        return r_.number(r_.require(n, key, field), field + "." + key, u_.length, limits::kSize);
+      };
+      // Frame with z along `axis` and x towards the side (or any perpendicular): cylinder, torus.
+      auto axis_frame = [&]() {
         const YAML::Node axis_node = r_.require(n, "axis", field);
         Vec3 axis = direction(axis_node, field + ".axis");
-        // Obstacle frame: z along the axis, x towards the permitted side (or any perpendicular).
         Vec3 x = axis.unitOrthogonal();
         if (n["side"]) {
           Vec3 side = direction(n["side"], field + ".side");
@@ -370,8 +375,34 @@ class Loader {
         o.body_T_obstacle.rotation.col(0) = x;
         o.body_T_obstacle.rotation.col(1) = axis.cross(x);
         o.body_T_obstacle.rotation.col(2) = axis;
+      };
+      if (s == "sphere") {
+        only({"radius"});
+        o.shape = ObstacleShape::sphere;
+        o.radius = size("radius");
+      } else if (s == "cylinder") {
+        only({"radius", "axis", "length", "side"});
+        o.shape = ObstacleShape::cylinder;
+        o.radius = size("radius");
+        o.length = size("length");
+        axis_frame();
+      } else if (s == "ellipsoid") {
+        only({"radii", "rotation", "side"});
+        o.shape = ObstacleShape::ellipsoid;
+        o.radii = r_.vec3(r_.require(n, "radii", field), field + ".radii", u_.length, limits::kSize);
+        if (n["rotation"]) o.body_T_obstacle.rotation = r_.rotation(n["rotation"], field + ".rotation");
+        if (n["side"]) o.side = o.body_T_obstacle.rotation.transpose() * direction(n["side"], field + ".side");  // obstacle frame
+      } else if (s == "torus") {
+        only({"ring_radius", "tube_radius", "axis", "side"});
+        o.shape = ObstacleShape::torus;
+        o.ring_radius = size("ring_radius");
+        o.radius = size("tube_radius");
+        if (!(o.radius < o.ring_radius))
+          r_.fail(n["tube_radius"], field + ".tube_radius", "must be smaller than ring_radius (the torus needs a hole)");
+        axis_frame();
       } else {
-        r_.fail(shape, field + ".shape", "unknown shape '" + s + "'" + suggest(s, {"sphere", "cylinder"}));
+        r_.fail(shape, field + ".shape",
+                "unknown shape '" + s + "'" + suggest(s, {"sphere", "cylinder", "ellipsoid", "torus"}));
       }
       m_.obstacles.push_back(o);
     }

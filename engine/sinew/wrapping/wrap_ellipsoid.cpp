@@ -59,6 +59,9 @@ StartPath planar_start(const Vec3& radii, const Vec3& oy, const Vec3& iy, const 
   return s;
 }
 
+// Cold starting planes about the line; the shortest converged path is kept.
+constexpr int kColdStarts = 8;
+
 // Which side of the ellipsoid the contact lies on: the middle of entry and exit.
 double side_of(const WrapResult& w, const Vec3& side) { return (w.entry + w.exit).dot(side); }
 
@@ -110,17 +113,21 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
   // when it converges on the permitted side, else the cold starts are tried.
   if (warm != nullptr && warm->wrapped() && warm->surface_length > 0.0) consider(warm->entry, warm->surface_length);
   if (!found) {
-    // Cold starts in y: the plane through the centre round the near side (the sphere's path)
-    // or the far side, and the two planes through the line square to it (the path may turn
-    // sideways over a long ellipsoid).
+    // Cold starts in y: planes through the line at eight angles about it, from the plane
+    // through the centre round the near side (the sphere's path; the far side when the line
+    // is on the wrong side) round to the far side. A long ellipsoid can have its shortest
+    // path well away from the plane through the centre (round its waist).
     const Vec3 sideways = along.cross(toward);
-    const double cn = c.dot(toward);  // offset of the line from the centre, towards `toward`
-    const StartPath starts[] = {
-        planar_start(radii, oy, iy, Vec3::Zero(), 1.0, along, wrong_side ? Vec3(-toward) : toward),
-        planar_start(radii, oy, iy, cn * toward, std::sqrt(std::max(0.0, 1.0 - cn * cn)), along, sideways),
-        planar_start(radii, oy, iy, cn * toward, std::sqrt(std::max(0.0, 1.0 - cn * cn)), along, -sideways)};
-    for (int k = 0; k < 3; ++k)
-      if (starts[k].valid && (k == 0 || cn * cn < 1.0 - 1e-6)) consider(starts[k].entry, starts[k].length);
+    const Vec3 first = wrong_side ? Vec3(-toward) : toward;
+    for (int k = 0; k < kColdStarts; ++k) {
+      const double gamma = 2.0 * std::numbers::pi * k / kColdStarts;
+      const Vec3 dir = std::cos(gamma) * first + std::sin(gamma) * sideways;
+      const Vec3 normal = along.cross(dir);
+      const double offset = oy.dot(normal);  // the plane's distance from the centre
+      if (offset * offset >= 1.0 - 1e-6) continue;
+      const StartPath st = planar_start(radii, oy, iy, offset * normal, std::sqrt(1.0 - offset * offset), along, dir);
+      if (st.valid) consider(st.entry, st.length);
+    }
   }
   if (!found) return straight(o, i, WrapStatus::not_converged);
   best.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;

@@ -18,8 +18,9 @@ enum class WrapStatus {
   beyond_ends,      // cylinder: the wrap would touch only beyond the ends; left straight, and
                     // the straight segment may cut the end region
   endpoint_inside,  // origin or insertion inside the obstacle: no tangent exists; left straight
-  not_converged,    // ellipsoid, torus: the geodesic solve failed; left straight (never seen in
-                    // the random tests, reported rather than returned half-solved)
+  not_converged,    // ellipsoid, torus: no valid geodesic path was found (the solve failed, or
+                    // a torus's tangent segment would cut another part of the tube, which needs
+                    // a second contact); left straight and reported, never returned half-solved
 };
 
 struct WrapResult {

@@ -28,8 +28,9 @@ WrapResult straight(const Vec3& o, const Vec3& i, WrapStatus status) {
 // segment could be missed.
 constexpr int kSegmentSamples = 32;
 
-// Does the segment o→i enter the solid torus? g(t) = (ρ − R)² + z² − r² along it.
-bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube) {
+// Does the segment o→i enter the solid torus by more than `depth` (m²: g < −depth)?
+// g(t) = (ρ − R)² + z² − r² along it.
+bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube, double depth = 0.0) {
   const Vec3 d = i - o;
   auto g = [&](double t) {
     const Vec3 x = o + t * d;
@@ -39,7 +40,7 @@ bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube
   double values[kSegmentSamples + 1];
   for (int k = 0; k <= kSegmentSamples; ++k) {
     values[k] = g(static_cast<double>(k) / kSegmentSamples);
-    if (values[k] < 0.0) return true;
+    if (values[k] < -depth) return true;
   }
   const double dxy = d.x() * d.x() + d.y() * d.y();
   for (int k = 1; k < kSegmentSamples; ++k) {
@@ -57,10 +58,14 @@ bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube
       if (std::abs(next - t) < 1e-15) break;
       t = next;
     }
-    if (g(t) < 0.0) return true;
+    if (g(t) < -depth) return true;
   }
   return false;
 }
+
+// A tangent segment touches the tube at its contact end (g = 0 there, to rounding); one that
+// cuts the tube by more than this (m², relative to r²) meets another part of the torus.
+constexpr double kSecondContactDepth = 1e-9;
 
 }  // namespace
 
@@ -118,6 +123,11 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     const Vec3 entry = (ring + tube * std::cos(entry_angle)) * e + tube * std::sin(entry_angle) * Vec3::UnitZ();
     solved = solve_surface_wrap(surface, o, i, entry, tube * arc, w);
   }
+  // A tangent segment through another part of the torus would need a second contact, which
+  // one geodesic cannot give: reported, not returned as a path.
+  const double depth = kSecondContactDepth * tube * tube;
+  if (solved && (segment_enters_torus(o, w.entry, ring, tube, depth) || segment_enters_torus(w.exit, i, ring, tube, depth)))
+    solved = false;
   if (!solved) return straight(o, i, WrapStatus::not_converged);
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
   return w;
