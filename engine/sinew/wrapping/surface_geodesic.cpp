@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <Eigen/LU>
 
@@ -21,29 +20,6 @@ SmoothSurface SmoothSurface::torus(double ring_radius, double tube_radius) {
   s.ring = ring_radius;
   s.tube = tube_radius;
   return s;
-}
-
-double SmoothSurface::level(const Vec3& x) const {
-  if (kind == Kind::ellipsoid) return x.cwiseProduct(x).dot(inverse_square) - 1.0;
-  const double rho = std::hypot(x.x(), x.y());
-  return (rho - ring) * (rho - ring) + x.z() * x.z() - tube * tube;
-}
-
-Vec3 SmoothSurface::gradient(const Vec3& x) const {
-  if (kind == Kind::ellipsoid) return 2.0 * x.cwiseProduct(inverse_square);
-  // ∇[(ρ − R)² + z²] = 2(1 − R/ρ)(x, y, 0) + (0, 0, 2z); ρ ≥ R − r > 0 near the surface.
-  const double rho = std::max(std::hypot(x.x(), x.y()), 1e-300);
-  const double k = 2.0 * (1.0 - ring / rho);
-  return Vec3(k * x.x(), k * x.y(), 2.0 * x.z());
-}
-
-double SmoothSurface::hessian_form(const Vec3& x, const Vec3& v) const {
-  if (kind == Kind::ellipsoid) return 2.0 * v.cwiseProduct(v).dot(inverse_square);
-  // ∂²/∂xᵢ∂xⱼ of (ρ − R)² in the x-y plane: 2(1 − R/ρ)δᵢⱼ + 2R xᵢxⱼ/ρ³.
-  const double rho = std::max(std::hypot(x.x(), x.y()), 1e-300);
-  const double radial = x.x() * v.x() + x.y() * v.y();
-  return 2.0 * (1.0 - ring / rho) * (v.x() * v.x() + v.y() * v.y()) + 2.0 * ring * radial * radial / (rho * rho * rho) +
-         2.0 * v.z() * v.z();
 }
 
 double SmoothSurface::clearance(const Vec3& x) const {
@@ -78,22 +54,30 @@ double SmoothSurface::size() const {
 
 namespace {
 
-using State = Eigen::Matrix<double, 6, 1>;  // point, velocity
+// Point, velocity, and two Jacobi fields with their derivatives: (J₁, J₁') from (1, 0) and
+// (J₂, J₂') from (0, 1), the fundamental pair of J'' + K J = 0.
+using State = Eigen::Matrix<double, 10, 1>;
 
 // Turning per macro step. With the order-10 extrapolation below this keeps the integration
-// error of a half-turn geodesic below ~1e-13 of the radius (measured in the tests against
-// great circles).
-constexpr double kTurnPerStep = 0.35;  // rad
+// error of geodesics turning up to 2.5 rad below ~5e-10 of the smallest radius on
+// ellipsoids of axis ratio up to 5 (measured against 600-step integrations; the tests check
+// against an independent integrator).
+constexpr double kTurnPerStep = 0.5;  // rad
 // Substep sequence of the extrapolation (Deuflhard's even harmonic sequence, order 2k).
 constexpr int kSubsteps[] = {2, 4, 6, 8, 10};
 constexpr int kStages = 5;
 
 State derivative(const SmoothSurface& s, const State& y) {
-  const Vec3 x = y.head<3>(), v = y.tail<3>();
+  const Vec3 x = y.head<3>(), v = y.segment<3>(3);
   const Vec3 g = s.gradient(x);
+  const double k = s.gaussian_curvature(x);
   State d;
   d.head<3>() = v;
-  d.tail<3>() = -(s.hessian_form(x, v) / g.squaredNorm()) * g;  // geodesic equation (header)
+  d.segment<3>(3) = -(s.hessian_form(x, v) / g.squaredNorm()) * g;  // geodesic equation (header)
+  d[6] = y[7];
+  d[7] = -k * y[6];  // Jacobi equation (header)
+  d[8] = y[9];
+  d[9] = -k * y[8];
   return d;
 }
 
@@ -101,7 +85,7 @@ State derivative(const SmoothSurface& s, const State& y) {
 // extrapolated to zero step by Aitken–Neville in (1/n)² (Hairer et al. 1993, eq. II.9.10).
 State extrapolated_step(const SmoothSurface& s, const State& y0, double h_macro) {
   const State f0 = derivative(s, y0);
-  State prev[kStages], cur[kStages];
+  State table[kStages];
   for (int k = 0; k < kStages; ++k) {
     const int n = kSubsteps[k];
     const double h = h_macro / n;
@@ -111,14 +95,17 @@ State extrapolated_step(const SmoothSurface& s, const State& y0, double h_macro)
       z0 = z1;
       z1 = z2;
     }
-    cur[0] = 0.5 * (z0 + z1 + h * derivative(s, z1));
+    // Row k of the tableau, overwriting row k−1 in place from its end.
+    State t = 0.5 * (z0 + z1 + h * derivative(s, z1));
     for (int j = 1; j <= k; ++j) {
       const double ratio = static_cast<double>(n) / kSubsteps[k - j];
-      cur[j] = cur[j - 1] + (cur[j - 1] - prev[j - 1]) / (ratio * ratio - 1.0);
+      const State next = t + (t - table[j - 1]) / (ratio * ratio - 1.0);
+      table[j - 1] = t;
+      t = next;
     }
-    std::copy(cur, cur + k + 1, prev);
+    table[k] = t;
   }
-  return prev[kStages - 1];
+  return table[kStages - 1];
 }
 
 // Back onto the surface with a unit tangent velocity (removes the integration drift, which
@@ -128,10 +115,46 @@ void renormalise(const SmoothSurface& s, State& y) {
   const Vec3 g = s.gradient(x);
   x -= (s.level(x) / g.squaredNorm()) * g;
   const Vec3 n = s.unit_normal(x);
-  Vec3 v = y.tail<3>();
+  Vec3 v = y.segment<3>(3);
   v -= v.dot(n) * n;
   y.head<3>() = x;
-  y.tail<3>() = v.normalized();
+  y.segment<3>(3) = v.normalized();
+}
+
+// The geodesic with its Jacobi pair, and the least values along it (at the macro-step
+// nodes) of the Robin Jacobi field J₁ + σ J₂ and of the normal curvature.
+struct Shot {
+  State end;
+  double least_robin = 0.0;
+  double least_normal_curvature = 0.0;  // 1/m
+  Vec3 middle = Vec3::Zero();           // the point at the node nearest half the length
+  double turning = 0.0;                 // rad: ∫ κₙ ds (trapezoidal rule over the nodes)
+};
+
+double normal_curvature(const SmoothSurface& s, const Vec3& x, const Vec3& v) {
+  return s.hessian_form(x, v) / s.gradient(x).norm();
+}
+
+Shot shoot(const SmoothSurface& s, const Vec3& start, const Vec3& direction, double length, int steps, double sigma) {
+  Shot shot;
+  State& y = shot.end;
+  y << start, direction, 1.0, 0.0, 0.0, 1.0;
+  shot.least_robin = 1.0;
+  double kappa = normal_curvature(s, start, direction);
+  shot.least_normal_curvature = kappa;
+  const double h = length / steps;
+  shot.middle = start;
+  for (int k = 0; k < steps; ++k) {
+    y = extrapolated_step(s, y, h);
+    renormalise(s, y);
+    if (k + 1 == (steps + 1) / 2) shot.middle = y.head<3>();
+    shot.least_robin = std::min(shot.least_robin, y[6] + sigma * y[8]);
+    const double next = normal_curvature(s, y.head<3>(), y.segment<3>(3));
+    shot.least_normal_curvature = std::min(shot.least_normal_curvature, next);
+    shot.turning += 0.5 * h * std::abs(kappa + next);
+    kappa = next;
+  }
+  return shot;
 }
 
 }  // namespace
@@ -143,15 +166,8 @@ int geodesic_steps(const SmoothSurface& surface, double length) {
 
 GeodesicState shoot_geodesic(const SmoothSurface& s, const Vec3& start, const Vec3& direction, double length,
                              int steps) {
-  State y;
-  y.head<3>() = start;
-  y.tail<3>() = direction;
-  const double h = length / steps;
-  for (int k = 0; k < steps; ++k) {
-    y = extrapolated_step(s, y, h);
-    renormalise(s, y);
-  }
-  return {y.head<3>(), y.tail<3>()};
+  const Shot shot = shoot(s, start, direction, length, steps, 0.0);
+  return {shot.end.head<3>(), shot.end.segment<3>(3)};
 }
 
 void sample_geodesic(const SmoothSurface& s, const Vec3& start, const Vec3& direction, double length, int count,
@@ -168,99 +184,176 @@ void sample_geodesic(const SmoothSurface& s, const Vec3& start, const Vec3& dire
 
 namespace {
 
-// Newton iterations allowed; a warm start needs 2–3, a cold one from the planar guess 3–6.
-constexpr int kMaxNewton = 40;
+// Newton iterations allowed; a warm start needs 1–2, a cold one from a planar guess 3–8.
+constexpr int kMaxNewton = 30;
 // Residuals are sines of angles: converged when all are below this (rounding is ~1e-16).
-constexpr double kResidualTolerance = 1e-13;
-// Finite-difference step of the Newton Jacobian, relative to the surface's size: far above
-// the end point's rounding (~1e-16) and far below its curvature scale.
-constexpr double kNewtonStep = 1e-7;
+constexpr double kResidualTolerance = 1e-12;
+// Below this residual one more Newton step leaves an error of the order of its square
+// (~1e-18): the step is taken with the end point moved along the analytic Jacobian instead
+// of integrating the geodesic again.
+constexpr double kLinearFinish = 1e-8;
 
-struct Trial {
+// One Newton iterate: the path with entry P (on the surface) and geodesic length ℓ, its
+// residuals and their Jacobian with respect to (δ₁, δ₂, δℓ), P moving by δ₁e₁ + δ₂e₂.
+struct Iterate {
   Vec3 entry, direction, exit, exit_tangent;
   double length = 0.0;
+  Vec3 e1, e2;
   Eigen::Vector3d residual;
+  Eigen::Matrix3d jacobian;
+  Eigen::Matrix3d exit_jacobian;          // ∂Q/∂(δ₁, δ₂, δℓ)
+  Eigen::Matrix3d exit_tangent_jacobian;  // ∂t_Q/∂(δ₁, δ₂, δℓ)
+  double least_robin = 0.0, end_robin = 0.0, least_normal_curvature = 0.0, turning = 0.0;
+  Vec3 middle;
 };
 
-// The path with entry `p` (on the surface) and geodesic length `len`: its three residuals.
-Trial evaluate(const SmoothSurface& s, const Vec3& o, const Vec3& i, const Vec3& p, double len, int steps) {
-  Trial t;
-  t.entry = p;
-  t.length = len;
-  const Vec3 n = s.unit_normal(p);
-  const Vec3 to_entry = p - o;
-  Vec3 d = to_entry - to_entry.dot(n) * n;  // the tangent-plane part of O→P
+Iterate evaluate(const SmoothSurface& s, const Vec3& o, const Vec3& i, const Vec3& p, double len, int steps) {
+  Iterate it;
+  it.entry = p;
+  it.length = len;
+  const Vec3 gp = s.gradient(p);
+  const double gp_norm = gp.norm();
+  const Vec3 n = gp / gp_norm;
+  it.e1 = n.unitOrthogonal();
+  it.e2 = n.cross(it.e1);
+  const Vec3 w_o = p - o;
+  const double l_o = w_o.norm();
+  const Vec3 u_o = w_o / l_o;
+  Vec3 d = w_o - w_o.dot(n) * n;  // the tangent-plane part of O→P
   const double dn = d.norm();
-  t.direction = dn > 0.0 ? Vec3(d / dn) : n.unitOrthogonal();
-  const GeodesicState end = shoot_geodesic(s, p, t.direction, len, steps);
-  t.exit = end.point;
-  t.exit_tangent = end.tangent;
-  const Vec3 w = i - end.point;
-  const double wn = std::max(w.norm(), 1e-300);
-  const Vec3 nq = s.unit_normal(end.point);
-  t.residual << n.dot(to_entry) / to_entry.norm(),  // O→P tangent at P
-      nq.dot(w) / wn,                               // Q→I in the tangent plane at Q
-      nq.cross(end.tangent).dot(w) / wn;            // ... and along the geodesic's direction
-  return t;
+  it.direction = dn > 0.0 ? Vec3(d / dn) : it.e1;
+  const Vec3 t0 = it.direction, b0 = n.cross(t0);
+  // The entry's variations: the Jacobi data (α along the geodesic, J(0) = β, J'(0) = ω
+  // sideways) and the change of r₀ = n·(P − O)/|P − O|.
+  double alpha[2], beta[2], omega[2], dr0[2];
+  for (int c = 0; c < 2; ++c) {
+    const Vec3 e = c == 0 ? it.e1 : it.e2;
+    const Vec3 h = s.hessian_times(p, e);
+    const Vec3 dn_e = (h - h.dot(n) * n) / gp_norm;
+    const Vec3 du_o = (e - u_o.dot(e) * u_o) / l_o;
+    dr0[c] = dn_e.dot(u_o) + n.dot(du_o);
+    const Vec3 dd = e - w_o.dot(dn_e) * n - w_o.dot(n) * dn_e;
+    const Vec3 dt0 = (dd - t0.dot(dd) * t0) / dn;
+    alpha[c] = t0.dot(e);
+    beta[c] = b0.dot(e);
+    omega[c] = b0.dot(dt0);  // the covariant derivative of the direction, sideways
+  }
+  const Shot shot = shoot(s, p, t0, len, steps, 1.0 / l_o);
+  const State& y = shot.end;
+  it.exit = y.head<3>();
+  it.exit_tangent = y.segment<3>(3);
+  const Vec3 q = it.exit, t = it.exit_tangent;
+  const Vec3 gq = s.gradient(q);
+  const double gq_norm = gq.norm();
+  const Vec3 nq = gq / gq_norm, bq = nq.cross(t);
+  const Vec3 w = i - q;
+  const double l_i = std::max(w.norm(), 1e-300);
+  const Vec3 u = w / l_i;
+  it.residual << n.dot(u_o), nq.dot(u), bq.dot(u);
+  // Second variation with O and I fixed (surface_geodesic.hpp): the Robin field J with
+  // J(0) = 1, J'(0) = 1/l_o must stay positive and end with J'(ℓ) + J(ℓ)/l_i > 0.
+  it.least_robin = shot.least_robin;
+  it.end_robin = (y[7] + y[9] / l_o) + (y[6] + y[8] / l_o) / l_i;
+  it.least_normal_curvature = shot.least_normal_curvature;
+  it.middle = shot.middle;
+  it.turning = shot.turning;
+  // End-point variations: δQ = α t + J b; δt = J' b − (tᵀ∇²F δQ / |∇F|) n.
+  for (int c = 0; c < 3; ++c) {
+    Vec3 dq, dt;
+    if (c < 2) {
+      const double j = beta[c] * y[6] + omega[c] * y[8], dj = beta[c] * y[7] + omega[c] * y[9];
+      dq = alpha[c] * t + j * bq;
+      dt = dj * bq;
+    } else {
+      dq = t;
+      dt = Vec3::Zero();
+    }
+    const Vec3 h = s.hessian_times(q, dq);
+    dt -= (t.dot(h) / gq_norm) * nq;
+    const Vec3 dnq = (h - h.dot(nq) * nq) / gq_norm;
+    const Vec3 du = -(dq - u.dot(dq) * u) / l_i;
+    const Vec3 dbq = dnq.cross(t) + nq.cross(dt);
+    it.jacobian(0, c) = c < 2 ? dr0[c] : 0.0;
+    it.jacobian(1, c) = dnq.dot(u) + nq.dot(du);
+    it.jacobian(2, c) = dbq.dot(u) + bq.dot(du);
+    it.exit_jacobian.col(c) = dq;
+    it.exit_tangent_jacobian.col(c) = dt;
+  }
+  return it;
 }
 
-// Newton's method with a finite-difference Jacobian and a backtracking line search on |r|.
-bool newton(const SmoothSurface& s, const Vec3& o, const Vec3& i, Trial& t, int steps) {
-  const double h = kNewtonStep * s.size();
-  for (int it = 0; it < kMaxNewton; ++it) {
-    if (!t.residual.allFinite()) return false;
-    if (t.residual.cwiseAbs().maxCoeff() <= kResidualTolerance) return true;
-    const Vec3 n = s.unit_normal(t.entry);
-    const Vec3 e1 = n.unitOrthogonal(), e2 = n.cross(e1);
-    Eigen::Matrix3d jac;
-    jac.col(0) = (evaluate(s, o, i, s.project(t.entry + h * e1), t.length, steps).residual - t.residual) / h;
-    jac.col(1) = (evaluate(s, o, i, s.project(t.entry + h * e2), t.length, steps).residual - t.residual) / h;
-    jac.col(2) = (evaluate(s, o, i, t.entry, t.length + h, steps).residual - t.residual) / h;
-    const Eigen::Vector3d step = -jac.partialPivLu().solve(t.residual);
+double worst(const Eigen::Vector3d& r) { return r.cwiseAbs().maxCoeff(); }
+
+// Newton's method with the analytic Jacobian and a backtracking line search on |r|.
+bool newton(const SmoothSurface& s, const Vec3& o, const Vec3& i, Iterate& it, int steps) {
+  for (int iteration = 0; iteration < kMaxNewton; ++iteration) {
+    if (!it.residual.allFinite()) return false;
+    if (worst(it.residual) <= kResidualTolerance) return true;
+    const Eigen::Vector3d step = -it.jacobian.partialPivLu().solve(it.residual);
     if (!step.allFinite()) return false;
+    if (worst(it.residual) <= kLinearFinish && std::abs(step[2]) < 0.5 * it.length) {
+      const Vec3 dq = it.exit_jacobian * step, dt = it.exit_tangent_jacobian * step;
+      it.entry = s.project(it.entry + step[0] * it.e1 + step[1] * it.e2);
+      it.length += step[2];
+      it.exit = s.project(it.exit + dq);
+      it.exit_tangent = (it.exit_tangent + dt).normalized();
+      const Vec3 n = s.unit_normal(it.entry), d = it.entry - o;
+      it.direction = (d - d.dot(n) * n).normalized();
+      return true;
+    }
     double alpha = 1.0;
-    // Keep the length positive: a tangent path has l > 0 (halve towards 0 instead).
-    if (t.length + step[2] <= 0.0) alpha = 0.5 * t.length / -step[2];
+    // Keep the length positive: a tangent path has ℓ > 0 (halve towards 0 instead).
+    if (it.length + step[2] <= 0.0) alpha = 0.5 * it.length / -step[2];
+    // Keep the entry move within the surface's size (the tangent plane is a local chart).
+    const double move = std::hypot(step[0], step[1]);
+    if (alpha * move > 0.5 * s.size()) alpha = 0.5 * s.size() / move;
     bool accepted = false;
     for (int back = 0; back < 12; ++back, alpha *= 0.5) {
-      const Vec3 p = s.project(t.entry + alpha * (step[0] * e1 + step[1] * e2));
-      Trial next = evaluate(s, o, i, p, t.length + alpha * step[2], steps);
-      if (next.residual.allFinite() && next.residual.norm() < t.residual.norm()) {
-        t = next;
+      const Vec3 p = s.project(it.entry + alpha * (step[0] * it.e1 + step[1] * it.e2));
+      Iterate next = evaluate(s, o, i, p, it.length + alpha * step[2], steps);
+      if (next.residual.allFinite() && next.residual.norm() < it.residual.norm()) {
+        it = next;
         accepted = true;
         break;
       }
     }
-    if (!accepted) return t.residual.cwiseAbs().maxCoeff() <= 1e3 * kResidualTolerance;
+    if (!accepted) return worst(it.residual) <= 1e2 * kResidualTolerance;
   }
-  return t.residual.cwiseAbs().maxCoeff() <= kResidualTolerance;
+  return worst(it.residual) <= kResidualTolerance;
 }
 
 }  // namespace
 
 bool solve_surface_wrap(const SmoothSurface& s, const Vec3& o, const Vec3& i, const Vec3& entry_guess,
-                        double length_guess, WrapResult& w) {
+                        double length_guess, WrapResult& w, bool require_minimum,
+                        Vec3* middle) {
   const double len0 = std::max(length_guess, 1e-6 * s.size());
+  // The step count is fixed for the whole solve, so the result is a smooth function of O
+  // and I for a given start (a warm start's length sets it for every nearby evaluation).
   int steps = geodesic_steps(s, len0);
-  Trial t = evaluate(s, o, i, s.project(entry_guess), len0, steps);
-  if (!newton(s, o, i, t, steps)) return false;
-  // The step count was set from the guess; if the solution is longer, solve again with
-  // enough steps (from the solution: one or two iterations).
-  if (const int need = geodesic_steps(s, t.length); need > steps) {
+  Iterate it = evaluate(s, o, i, s.project(entry_guess), len0, steps);
+  if (!newton(s, o, i, it, steps)) return false;
+  // The guess can be far shorter than the solution: solve again with enough steps.
+  if (const int need = geodesic_steps(s, it.length); need > steps) {
     steps = need;
-    t = evaluate(s, o, i, t.entry, t.length, steps);
-    if (!newton(s, o, i, t, steps)) return false;
+    it = evaluate(s, o, i, it.entry, it.length, steps);
+    if (!newton(s, o, i, it, steps)) return false;
   }
-  if (!(t.length > 0.0) || t.exit_tangent.dot(i - t.exit) <= 0.0) return false;
-  w.entry = t.entry;
-  w.exit = t.exit;
-  w.tangent = t.direction;
-  w.surface_length = t.length;
-  w.length = (t.entry - o).norm() + t.length + (i - t.exit).norm();
+  if (!(it.length > 0.0) || it.exit_tangent.dot(i - it.exit) <= 0.0) return false;
+  // A local minimum only (surface_geodesic.hpp): no conjugate point, and the surface bears
+  // on the string all along (on an ellipsoid the normal curvature is always positive).
+  if (require_minimum && (!(it.least_robin > 0.0) || !(it.end_robin > 0.0))) return false;
+  if (require_minimum && s.kind == SmoothSurface::Kind::torus && !(it.least_normal_curvature >= 0.0)) return false;
+  w.entry = it.entry;
+  w.exit = it.exit;
+  w.tangent = it.direction;
+  w.surface_length = it.length;
+  w.length = (it.entry - o).norm() + it.length + (i - it.exit).norm();
   // The sense of the wrap: the normal of the plane of the entry and exit directions.
-  const Vec3 turn = t.direction.cross(t.exit_tangent);
-  w.axis = turn.norm() > 1e-12 ? Vec3(turn.normalized()) : Vec3(s.unit_normal(t.entry).cross(t.direction));
-  w.arc_angle = 0.0;
+  const Vec3 turn = it.direction.cross(it.exit_tangent);
+  w.axis = turn.norm() > 1e-12 ? Vec3(turn.normalized()) : Vec3(s.unit_normal(it.entry).cross(it.direction));
+  w.arc_angle = it.turning;
+  if (middle != nullptr) *middle = it.middle;
   return true;
 }
 

@@ -31,8 +31,8 @@ struct WrapResult {
                                 // about it from entry to exit (sphere: plane normal; cylinder ±z;
                                 // ellipsoid, torus: normal of the entry and exit directions, the
                                 // sense only: the geodesic does not turn about a fixed axis)
-  double arc_angle = 0.0;       // rad >= 0, turned about `axis` from entry to exit (0 for the
-                                // ellipsoid and torus, whose geodesic sample_wrap re-integrates)
+  double arc_angle = 0.0;       // rad >= 0, turned about `axis` from entry to exit (ellipsoid,
+                                // torus: the geodesic's turning ∫ κₙ ds)
   Vec3 tangent = Vec3::Zero();  // unit, obstacle frame: direction of the path at the entry
                                 // (ellipsoid, torus: the geodesic's initial direction)
   double surface_length = 0.0;  // m, great-circle arc or helix length
