@@ -1,6 +1,7 @@
-// Ellipsoid and torus kernels over many random configurations: finite, never the failure
-// status, non-penetrating (the sampled path stays outside the solid), tangent and C¹ at the
-// contacts, locally shortest (valid nearby paths are never shorter), Lipschitz in the
+// Ellipsoid and torus kernels over many random configurations, every check on every case:
+// finite, rarely the failure status, non-penetrating (the sampled path stays outside the
+// solid), tangent and C¹ at the contacts, a geodesic (re-integrated here by an independent
+// integrator), locally shortest (valid nearby paths are never shorter), Lipschitz in the
 // endpoints away from the documented jumps, and with gradient equal to minus the
 // unit-tension force (central finite differences).
 #include <gtest/gtest.h>
@@ -65,6 +66,50 @@ Case random_case(bool torus, Rng& rng) {
   return c;
 }
 
+// The geodesic from x along unit v for `length`, by classical Runge–Kutta (Hairer et al.
+// 1993, §II.1) on x'' = −(vᵀ∇²F v)∇F/|∇F|² with the surface's gradient and Hessian written
+// out here, steps of 1/100 of the curvature radius, Richardson-extrapolated from steps h
+// and 2h (RK4's error ∝ h⁴): independent of the kernels' extrapolation integrator.
+struct Field {
+  const Case& c;
+  Vec3 gradient(const Vec3& x) const {
+    if (c.ob.shape == ObstacleShape::ellipsoid) return 2.0 * x.cwiseQuotient(c.ob.radii.cwiseProduct(c.ob.radii));
+    const double rho = std::hypot(x.x(), x.y()), k = 2.0 * (1.0 - c.ob.ring_radius / rho);
+    return Vec3(k * x.x(), k * x.y(), 2.0 * x.z());
+  }
+  double hessian_form(const Vec3& x, const Vec3& v) const {
+    if (c.ob.shape == ObstacleShape::ellipsoid) return 2.0 * v.cwiseQuotient(c.ob.radii).squaredNorm();
+    const double rho = std::hypot(x.x(), x.y()), radial = x.x() * v.x() + x.y() * v.y();
+    return 2.0 * (1.0 - c.ob.ring_radius / rho) * (v.x() * v.x() + v.y() * v.y()) +
+           2.0 * c.ob.ring_radius * radial * radial / (rho * rho * rho) + 2.0 * v.z() * v.z();
+  }
+  Eigen::Matrix<double, 6, 1> rate(const Eigen::Matrix<double, 6, 1>& y) const {
+    const Vec3 x = y.head<3>(), v = y.tail<3>(), g = gradient(x);
+    Eigen::Matrix<double, 6, 1> d;
+    d << v, -(hessian_form(x, v) / g.squaredNorm()) * g;
+    return d;
+  }
+  Eigen::Matrix<double, 6, 1> run(const Vec3& x, const Vec3& v, double length, int steps) const {
+    Eigen::Matrix<double, 6, 1> y;
+    y << x, v;
+    const double h = length / steps;
+    for (int k = 0; k < steps; ++k) {
+      const auto k1 = rate(y), k2 = rate(y + 0.5 * h * k1), k3 = rate(y + 0.5 * h * k2), k4 = rate(y + h * k3);
+      y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return y;
+  }
+};
+
+GeodesicState reference_geodesic(const Case& c, const Vec3& x, const Vec3& v, double length) {
+  const double curvature = c.surface().max_curvature();
+  const int steps = 2 * std::max(8, static_cast<int>(std::ceil(100.0 * length * curvature / 2.0)));
+  const Field f{c};
+  const auto fine = f.run(x, v, length, steps), coarse = f.run(x, v, length, steps / 2);
+  const auto y = (16.0 * fine - coarse) / 15.0;
+  return {y.head<3>(), y.tail<3>().normalized()};
+}
+
 // The surface point near `x` on O's horizon (where O→point is tangent): x is moved along the
 // surface in the direction O→x until ∇F·(x − O) = 0 (secant iterations).
 Vec3 on_horizon(const SmoothSurface& s, const Vec3& o, Vec3 x) {
@@ -90,16 +135,30 @@ double polyline(const Vec3& o, const std::vector<Vec3>& p, const Vec3& i) {
 }
 
 struct Counts {
-  int wrapped = 0, gradient_checked = 0, jumps = 0, minimality_checked = 0, full = 0, negative_second_differences = 0;
+  int wrapped = 0, gradient_checked = 0, jumps = 0, minimality_checked = 0;
+  double least_second_difference = INFINITY;  // over the checked perturbations, / ε²
 };
 
-// Every configuration gets the cheap checks (finite, status, penetration, tangency, C¹);
-// every kFullCheckEvery-th also the finite-difference ones (gradient, Lipschitz) and the
-// minimality perturbations, which cost ~20 kernel calls each.
-constexpr int kFullCheckEvery = 5;
+// The integration error the kernels are built to (surface_geodesic.cpp): ~2e-10 of the
+// smallest radius; the checks against the independent integrator allow 1e-9.
+constexpr double kGeodesicTolerance = 1e-9;
+// Second differences of the length at perturbation ε: a local minimum has them ≥ 0 up to
+// O(ε⁴) and the polyline's discretisation (the sampled geodesic is not the discrete
+// polyline's own minimum); allowed below zero by this, times ε² (a saddle gives ~ −ε²/r).
+constexpr double kSecondDifferenceTolerance = 1e-3;
 
-void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult& w, Rng& rng, Counts& counts, int n,
-                   bool full) {
+// Whether the case's path is required to be a local minimum: no side, or a side the line
+// already passes on (its natural path; a line held round its wrong side by the rule is
+// stationary only).
+bool minimum_required(const Case& c, const Vec3& o, const Vec3& i, const WrapResult& w) {
+  if (c.ob.side.squaredNorm() == 0.0) return true;
+  PlacedObstacle free = c.ob;
+  free.side = Vec3::Zero();
+  const WrapResult natural = wrap_placed(free, o, i);
+  return natural.wrapped() && (natural.entry - w.entry).norm() < 1e-8 * obstacle_scale(c.ob);
+}
+
+void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult& w, Rng& rng, Counts& counts, int n) {
   const SmoothSurface s = c.surface();
   const double scale = obstacle_scale(c.ob);
   // The path's parts add up, the contacts are on the surface and tangent to the segments.
@@ -109,11 +168,15 @@ void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult
   ASSERT_NEAR(c.clearance(w.exit), 0.0, 1e-10) << n;
   ASSERT_NEAR(s.unit_normal(w.entry).dot(unit_or_zero(w.entry - o)), 0.0, 1e-10) << n;
   ASSERT_NEAR(s.unit_normal(w.exit).dot(unit_or_zero(i - w.exit)), 0.0, 1e-10) << n;
-  // C¹: the geodesic leaves along O→entry and, re-integrated, arrives at the exit along exit→I.
+  // C¹ and a geodesic: it leaves along O→entry and, re-integrated independently, arrives at
+  // the exit along exit→I.
   ASSERT_LT((w.tangent - unit_or_zero(w.entry - o)).norm(), 1e-10) << n;
-  const GeodesicState end = shoot_geodesic(s, w.entry, w.tangent, w.surface_length, 4 * geodesic_steps(s, w.surface_length));
-  ASSERT_LT((end.point - w.exit).norm(), 1e-9 * scale) << n;
-  ASSERT_LT((end.tangent - unit_or_zero(i - w.exit)).norm(), 1e-8) << n;
+  const GeodesicState end = reference_geodesic(c, w.entry, w.tangent, w.surface_length);
+  // The error grows with the turning the integration resolves (the curvature bound times
+  // the length): the tolerance is per 5 rad of it.
+  const double resolved = std::max(1.0, w.surface_length * s.max_curvature() / 5.0);
+  ASSERT_LT((end.point - w.exit).norm(), kGeodesicTolerance * scale * resolved) << n;
+  ASSERT_LT((end.tangent - unit_or_zero(i - w.exit)).norm(), 10 * kGeodesicTolerance * resolved) << n;
   // Not inside the solid anywhere: segments sampled densely, the geodesic at 64 points.
   std::vector<Vec3> pts;
   sample_wrap(c.ob, w, 257, pts);
@@ -123,7 +186,7 @@ void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult
   // Locally shortest: move the contacts along the horizons of O and I (the segments stay
   // tangent, so the path stays valid) and bend the surface part sideways by a smooth bump;
   // the same discretisation of the unperturbed path is never longer.
-  if (w.status != WrapStatus::wrapped || !full) return;
+  if (w.status != WrapStatus::wrapped || !minimum_required(c, o, i, w)) return;
   ++counts.minimality_checked;
   const double base = polyline(o, pts, i);
   const int m = static_cast<int>(pts.size()) - 1;
@@ -148,9 +211,9 @@ void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult
       moved.back() = exit;
       sum += polyline(o, moved, i);
     }
-    // Not yet a passing property: negative second differences (~1e-6 at ε = 1e-3) occur and
-    // are counted and printed until their cause (the path or this perturbation) is settled.
-    if (sum - 2.0 * base < -1e-12 * (1 + base)) ++counts.negative_second_differences;
+    const double second = (sum - 2.0 * base) / (eps * eps) * scale;  // dimensionless
+    counts.least_second_difference = std::min(counts.least_second_difference, second);
+    ASSERT_GE(second, -kSecondDifferenceTolerance) << n << " trial " << trial;
   }
 }
 
@@ -170,17 +233,12 @@ void run_properties(bool torus, int cases) {
     ASSERT_GE(w.length, (i - o).norm() - 1e-12) << n;
     ASSERT_NE(w.status, WrapStatus::endpoint_inside) << n;
     not_converged += w.status == WrapStatus::not_converged;
-    if (w.status == WrapStatus::straight) {
-      ASSERT_GE(c.segment_clearance(o, i), -kPenetration) << n;
-    }
+    if (w.status == WrapStatus::straight) ASSERT_GE(c.segment_clearance(o, i), -kPenetration) << n;
     if (w.wrapped()) {
       ++counts.wrapped;
-      check_wrapped(c, o, i, w, rng, counts, n, n % kFullCheckEvery == 0);
+      check_wrapped(c, o, i, w, rng, counts, n);
       if (::testing::Test::HasFatalFailure()) return;
     }
-    // The finite-difference checks below cost ~15 kernel calls: every kFullCheckEvery-th case.
-    if (n % kFullCheckEvery != 0) continue;
-    ++counts.full;
     // Lipschitz in each endpoint (warm-started, as along a motion): a shortest path's length
     // moves no more than the endpoint, except where the rules switch the contact (a status
     // change, or the contact jumping to another side).
@@ -211,18 +269,18 @@ void run_properties(bool torus, int cases) {
       ASSERT_LT((g_i + f_i).norm(), kGradientTolerance) << n;
     }
   }
-  // The ellipsoid always finds its geodesic; the torus reports the configurations whose
-  // tangent segment would cut another part of the tube (counted, bounded here).
-  if (!torus) EXPECT_EQ(not_converged, 0);
-  EXPECT_LT(not_converged, cases / 20);
+  // not_converged: an ellipsoid line held round its wrong side where no stationary path on
+  // the permitted side was found, or a torus path whose tangent segment would cut another
+  // part of the tube (docs/wrapping.md quotes the fractions printed here).
+  EXPECT_LT(not_converged, torus ? cases / 20 : cases / 200);
   EXPECT_GT(counts.wrapped, cases / 10);
-  EXPECT_GT(counts.minimality_checked, counts.full / 20);
-  EXPECT_GT(counts.gradient_checked, counts.full * 9 / 10);
-  EXPECT_LT(counts.jumps, counts.full / 50);
-  std::printf("%s: %d cases, %d wrapped, %d not_converged; of %d fully checked: %d minimality (%d negative second "
-              "differences), %d gradients, %d jumps\n",
-              torus ? "torus" : "ellipsoid", cases, counts.wrapped, not_converged, counts.full,
-              counts.minimality_checked, counts.negative_second_differences, counts.gradient_checked, counts.jumps);
+  EXPECT_GT(counts.minimality_checked, counts.wrapped / 3);
+  EXPECT_GT(counts.gradient_checked, cases * 9 / 10);
+  EXPECT_LT(counts.jumps, cases / 50);
+  std::printf("%s: %d cases, %d wrapped, %d not_converged; %d minimality checks (least second difference %.3g ε²/r), "
+              "%d gradients, %d jumps\n",
+              torus ? "torus" : "ellipsoid", cases, counts.wrapped, not_converged, counts.minimality_checked,
+              counts.least_second_difference, counts.gradient_checked, counts.jumps);
 }
 
 TEST(WrapEllipsoidProperties, RandomConfigurations) { run_properties(false, test::kRandomCases); }
@@ -242,8 +300,9 @@ TEST(WrapSmoothProperties, WarmStartAgreesWithColdStart) {
       const Vec3 d = rng.unit() * 1e-3;
       const WrapResult warm = c.eval(o + d, i, &cold), fresh = c.eval(o + d, i);
       if (warm.status != fresh.status || (warm.entry - fresh.entry).norm() > 1e-2) continue;  // another branch
-      ASSERT_NEAR(warm.length, fresh.length, 1e-11) << n;
-      ASSERT_LT((warm.entry - fresh.entry).norm(), 1e-8) << n;
+      // Both converged; they may integrate with different step counts (kGeodesicTolerance).
+      ASSERT_NEAR(warm.length, fresh.length, kGeodesicTolerance) << n;
+      ASSERT_LT((warm.entry - fresh.entry).norm(), 1e-7) << n;
     }
 }
 

@@ -69,11 +69,28 @@ constexpr int kStages = 5;
 
 State derivative(const SmoothSurface& s, const State& y) {
   const Vec3 x = y.head<3>(), v = y.segment<3>(3);
-  const Vec3 g = s.gradient(x);
-  const double k = s.gaussian_curvature(x);
+  // The geodesic equation (header), with ∇F, vᵀ∇²F v and K written out per shape (the
+  // member functions' formulas, sharing their common terms).
+  Vec3 g;
+  double form, k;
+  if (s.kind == SmoothSurface::Kind::ellipsoid) {
+    const Vec3 dx = x.cwiseProduct(s.inverse_square);  // ∇F/2
+    const double q = dx.squaredNorm();
+    g = dx;
+    form = v.cwiseProduct(v).dot(s.inverse_square);  // vᵀ∇²F v / 2, so form/|g|² g is the same
+    form /= q;
+    k = s.inverse_square.prod() / (q * q);
+  } else {
+    const double rho2 = x.x() * x.x() + x.y() * x.y(), rho = std::sqrt(rho2);
+    const double c = 1.0 - s.ring / rho, radial = x.x() * v.x() + x.y() * v.y();
+    g = Vec3(c * x.x(), c * x.y(), x.z());  // ∇F/2
+    form = (c * (v.x() * v.x() + v.y() * v.y()) + s.ring * radial * radial / (rho2 * rho) + v.z() * v.z()) /
+           g.squaredNorm();
+    k = (rho - s.ring) / (s.tube * s.tube * rho);
+  }
   State d;
   d.head<3>() = v;
-  d.segment<3>(3) = -(s.hessian_form(x, v) / g.squaredNorm()) * g;  // geodesic equation (header)
+  d.segment<3>(3) = -form * g;
   d[6] = y[7];
   d[7] = -k * y[6];  // Jacobi equation (header)
   d[8] = y[9];
