@@ -383,6 +383,11 @@ class Importer {
       case ObstacleShape::sphere: return x.squaredNorm() < ob.radius * ob.radius;
       case ObstacleShape::cylinder:
         return x.head<2>().squaredNorm() < ob.radius * ob.radius && std::abs(x.z()) <= 0.5 * ob.length;
+      case ObstacleShape::ellipsoid: return x.cwiseQuotient(ob.radii).squaredNorm() < 1.0;
+      case ObstacleShape::torus: {
+        const double rho = x.head<2>().norm() - ob.ring_radius;
+        return rho * rho + x.z() * x.z() < ob.radius * ob.radius;
+      }
     }
     return false;
   }
