@@ -202,7 +202,10 @@ void sample_geodesic(const SmoothSurface& s, const Vec3& start, const Vec3& dire
 namespace {
 
 // Newton iterations allowed; a warm start needs 1–2, a cold one from a planar guess 3–8.
-constexpr int kMaxNewton = 30;
+// A start that has not converged by then rarely does (and a failing start costs its
+// iterations times the backtracks: these bound the kernels' worst case).
+constexpr int kMaxNewton = 20;
+constexpr int kMaxBacktracks = 8;  // halvings of a Newton step
 // Residuals are sines of angles: converged when all are below this (rounding is ~1e-16).
 constexpr double kResidualTolerance = 1e-12;
 // Below this residual one more Newton step leaves an error of the order of its square
@@ -325,7 +328,7 @@ bool newton(const SmoothSurface& s, const Vec3& o, const Vec3& i, Iterate& it, i
     const double move = std::hypot(step[0], step[1]);
     if (alpha * move > 0.5 * s.size()) alpha = 0.5 * s.size() / move;
     bool accepted = false;
-    for (int back = 0; back < 12; ++back, alpha *= 0.5) {
+    for (int back = 0; back < kMaxBacktracks; ++back, alpha *= 0.5) {
       const Vec3 p = s.project(it.entry + alpha * (step[0] * it.e1 + step[1] * it.e2));
       Iterate next = evaluate(s, o, i, p, it.length + alpha * step[2], steps);
       if (next.residual.allFinite() && next.residual.norm() < it.residual.norm()) {

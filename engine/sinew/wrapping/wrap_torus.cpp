@@ -67,6 +67,10 @@ bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube
 // cuts the tube by more than this (m², relative to r²) meets another part of the torus.
 constexpr double kSecondContactDepth = 1e-9;
 
+// Azimuth turns (rad) of the further meridional starts, tried in order when the first fails.
+constexpr double kStartTurns[] = {0.4, -0.4, 0.8, -0.8, 1.2, -1.2};
+constexpr int kExtraStarts = 6;
+
 }  // namespace
 
 WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, const Vec3& side, const WrapResult* warm) {
@@ -95,16 +99,11 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
   // beyond the ring is held through the hole (OpenSim's cylinder with its side to the axis).
   if (!enters && rho < ring) return straight(o, i, WrapStatus::straight);
 
-  WrapResult w;
-  bool solved = false;
-  if (warm != nullptr && warm->wrapped() && warm->surface_length > 0.0 &&
-      std::cos(std::atan2(warm->entry.y(), warm->entry.x()) - angle) > 0.0)
-    solved = solve_surface_wrap(surface, o, i, warm->entry, warm->surface_length, w);
-  if (!solved) {
-    // Start: the circle wrap in the meridional plane at `angle` (coordinates u along the
-    // ring's radius, v = z), round the inner side of the tube (u < R), as OpenSim's cylinder.
-    const Vec3 e(std::cos(angle), std::sin(angle), 0.0);
-    const double sense = o.z() > 0.0 ? 1.0 : -1.0;  // top → inner side → bottom is +v-ccw
+  // Start: the circle wrap in the meridional plane at azimuth `at` (coordinates u along the
+  // ring's radius, v = z), round the inner side of the tube (u < R), as OpenSim's cylinder.
+  const double sense = o.z() > 0.0 ? 1.0 : -1.0;  // top → inner side → bottom is +v-ccw
+  auto meridional_start = [&](double at, Vec3& entry, double& length) {
+    const Vec3 e(std::cos(at), std::sin(at), 0.0);
     const double ou = o.dot(e) - ring, ov = o.z(), iu = i.dot(e) - ring, iv = i.z();
     double ro = std::hypot(ou, ov), ri = std::hypot(iu, iv);
     // A point whose projection falls within the tube's circle has no tangent in this plane:
@@ -120,15 +119,42 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     turned -= 2.0 * std::numbers::pi * std::floor(turned / (2.0 * std::numbers::pi));
     const double arc = std::max(0.05, turned - std::atan2(lo, tube) - std::atan2(li, tube));
     const double entry_angle = theta_o + sense * std::atan2(lo, tube);
-    const Vec3 entry = (ring + tube * std::cos(entry_angle)) * e + tube * std::sin(entry_angle) * Vec3::UnitZ();
-    solved = solve_surface_wrap(surface, o, i, entry, tube * arc, w);
-  }
-  // A tangent segment through another part of the torus would need a second contact, which
-  // one geodesic cannot give: reported, not returned as a path.
+    entry = (ring + tube * std::cos(entry_angle)) * e + tube * std::sin(entry_angle) * Vec3::UnitZ();
+    length = tube * arc;
+  };
+  // A path is kept when it bears on the inner side (the middle of its surface part inside
+  // the ring) and neither tangent segment cuts another part of the torus: that would need a
+  // second contact, which one geodesic cannot give (reported, not returned as a path).
   const double depth = kSecondContactDepth * tube * tube;
-  if (solved && (segment_enters_torus(o, w.entry, ring, tube, depth) || segment_enters_torus(w.exit, i, ring, tube, depth)))
-    solved = false;
-  if (!solved) return straight(o, i, WrapStatus::not_converged);
+  WrapResult w;
+  bool found = false;
+  auto consider = [&](const Vec3& entry, double length) {
+    WrapResult r;
+    Vec3 middle;
+    if (!solve_surface_wrap(surface, o, i, entry, length, r, true, &middle)) return;
+    if (std::hypot(middle.x(), middle.y()) >= ring) return;
+    if (segment_enters_torus(o, r.entry, ring, tube, depth) || segment_enters_torus(r.exit, i, ring, tube, depth)) return;
+    if (!found || r.length < w.length) {
+      w = r;
+      found = true;
+    }
+  };
+  if (warm != nullptr && warm->wrapped() && warm->surface_length > 0.0 &&
+      std::cos(std::atan2(warm->entry.y(), warm->entry.x()) - angle) > 0.0)
+    consider(warm->entry, warm->surface_length);
+  Vec3 entry;
+  double length = 0.0;
+  if (!found) {
+    meridional_start(angle, entry, length);
+    consider(entry, length);
+  }
+  // Newton's method can miss from the meridional start (a line crossing near the tube, ends
+  // at other azimuths): meridional starts turned about the axis either way.
+  for (int k = 0; k < kExtraStarts && !found; ++k) {
+    meridional_start(angle + kStartTurns[k], entry, length);
+    consider(entry, length);
+  }
+  if (!found) return straight(o, i, WrapStatus::not_converged);
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
   return w;
 }
