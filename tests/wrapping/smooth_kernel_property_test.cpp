@@ -274,9 +274,9 @@ void run_properties(bool torus, int cases) {
   // not_converged: an ellipsoid line held round its wrong side where no stationary path on
   // the permitted side was found (0.3% measured); a torus path whose tangent segment would
   // cut another part of the tube, or which Newton's method does not find from the
-  // meridional start, or which is not a minimum (17.5% measured over these random lines,
+  // meridional starts, or which is not a minimum (11.9% measured over these random lines,
   // most of which cross the ring's plane at random; docs/wrapping.md): bounded here.
-  EXPECT_LT(not_converged, torus ? cases / 5 : cases / 200);
+  EXPECT_LT(not_converged, torus ? cases * 3 / 20 : cases / 200);
   EXPECT_GT(counts.wrapped, cases / 10);
   EXPECT_GT(counts.minimality_checked, counts.wrapped / 3);
   EXPECT_GT(counts.gradient_checked, cases * 9 / 10);
