@@ -23,7 +23,7 @@ SmoothSurface SmoothSurface::torus(double ring_radius, double tube_radius) {
 }
 
 double SmoothSurface::clearance(const Vec3& x) const {
-  if (kind == Kind::torus) return std::hypot(std::hypot(x.x(), x.y()) - ring, x.z()) - tube;
+  if (kind == Kind::torus) return std::hypot(axis_distance(x) - ring, x.z()) - tube;
   return level(x) / gradient(x).norm();
 }
 
@@ -67,62 +67,91 @@ constexpr double kTurnPerStep = 0.5;  // rad
 constexpr int kSubsteps[] = {2, 4, 6, 8, 10};
 constexpr int kStages = 5;
 
-State derivative(const SmoothSurface& s, const State& y) {
-  const Vec3 x = y.head<3>(), v = y.segment<3>(3);
-  // The geodesic equation (header), with ∇F, vᵀ∇²F v and K written out per shape (the
-  // member functions' formulas, sharing their common terms).
-  Vec3 g;
-  double form, k;
+// y' = f(y) into d (plain arrays: the compiler keeps them in registers and vectorises the
+// midpoint updates, where Eigen's 3- and 10-vectors cost several times more).
+inline void derivative(const SmoothSurface& s, const double* y, double* d) {
+  const double x0 = y[0], x1 = y[1], x2 = y[2], v0 = y[3], v1 = y[4], v2 = y[5];
+  // The geodesic equation (header), with ∇F/2, (vᵀ∇²F v/2)/|∇F/2|² and K written out per
+  // shape (the member functions' formulas, sharing their common terms).
+  double g0, g1, g2, form, k;
   if (s.kind == SmoothSurface::Kind::ellipsoid) {
-    const Vec3 dx = x.cwiseProduct(s.inverse_square);  // ∇F/2
-    const double q = dx.squaredNorm();
-    g = dx;
-    form = v.cwiseProduct(v).dot(s.inverse_square);  // vᵀ∇²F v / 2, so form/|g|² g is the same
-    form /= q;
-    k = s.inverse_square.prod() / (q * q);
+    const double a = s.inverse_square[0], b = s.inverse_square[1], c = s.inverse_square[2];
+    g0 = a * x0;
+    g1 = b * x1;
+    g2 = c * x2;
+    const double inverse_q = 1.0 / (g0 * g0 + g1 * g1 + g2 * g2);
+    form = (a * v0 * v0 + b * v1 * v1 + c * v2 * v2) * inverse_q;
+    k = a * b * c * inverse_q * inverse_q;
   } else {
-    const double rho2 = x.x() * x.x() + x.y() * x.y(), rho = std::sqrt(rho2);
-    const double c = 1.0 - s.ring / rho, radial = x.x() * v.x() + x.y() * v.y();
-    g = Vec3(c * x.x(), c * x.y(), x.z());  // ∇F/2
-    form = (c * (v.x() * v.x() + v.y() * v.y()) + s.ring * radial * radial / (rho2 * rho) + v.z() * v.z()) /
-           g.squaredNorm();
-    k = (rho - s.ring) / (s.tube * s.tube * rho);
+    const double rho2 = x0 * x0 + x1 * x1, rho = std::sqrt(rho2), inverse_rho = 1.0 / rho;
+    const double c = 1.0 - s.ring * inverse_rho, radial = x0 * v0 + x1 * v1;
+    g0 = c * x0;
+    g1 = c * x1;
+    g2 = x2;
+    form = (c * (v0 * v0 + v1 * v1) + s.ring * radial * radial * inverse_rho * inverse_rho * inverse_rho + v2 * v2) /
+           (g0 * g0 + g1 * g1 + g2 * g2);
+    k = (rho - s.ring) * inverse_rho / (s.tube * s.tube);
   }
-  State d;
-  d.head<3>() = v;
-  d.segment<3>(3) = -form * g;
+  d[0] = v0;
+  d[1] = v1;
+  d[2] = v2;
+  d[3] = -form * g0;
+  d[4] = -form * g1;
+  d[5] = -form * g2;
   d[6] = y[7];
   d[7] = -k * y[6];  // Jacobi equation (header)
   d[8] = y[9];
   d[9] = -k * y[8];
-  return d;
 }
+
+constexpr int kState = 10;
 
 // One macro step of length h_macro: modified midpoint rule with n substeps (Gragg 1965),
 // extrapolated to zero step by Aitken–Neville in (1/n)² (Hairer et al. 1993, eq. II.9.10).
-State extrapolated_step(const SmoothSurface& s, const State& y0, double h_macro) {
-  const State f0 = derivative(s, y0);
-  State table[kStages];
+// The five midpoint sequences are independent; they advance together, substep by substep,
+// so the processor overlaps their evaluations.
+State extrapolated_step(const SmoothSurface& s, const State& start, double h_macro) {
+  double y0[kState], f0[kState], f[kState];
+  for (int e = 0; e < kState; ++e) y0[e] = start[e];
+  derivative(s, y0, f0);
+  double z0[kStages][kState], z1[kStages][kState], h[kStages];
   for (int k = 0; k < kStages; ++k) {
-    const int n = kSubsteps[k];
-    const double h = h_macro / n;
-    State z0 = y0, z1 = y0 + h * f0;
-    for (int m = 1; m < n; ++m) {
-      const State z2 = z0 + 2.0 * h * derivative(s, z1);
-      z0 = z1;
-      z1 = z2;
+    h[k] = h_macro / kSubsteps[k];
+    for (int e = 0; e < kState; ++e) {
+      z0[k][e] = y0[e];
+      z1[k][e] = y0[e] + h[k] * f0[e];
     }
-    // Row k of the tableau, overwriting row k−1 in place from its end.
-    State t = 0.5 * (z0 + z1 + h * derivative(s, z1));
-    for (int j = 1; j <= k; ++j) {
-      const double ratio = static_cast<double>(n) / kSubsteps[k - j];
-      const State next = t + (t - table[j - 1]) / (ratio * ratio - 1.0);
-      table[j - 1] = t;
-      t = next;
-    }
-    table[k] = t;
   }
-  return table[kStages - 1];
+  for (int m = 1; m < kSubsteps[kStages - 1]; ++m)
+    for (int k = 0; k < kStages; ++k) {
+      if (m >= kSubsteps[k]) continue;
+      derivative(s, z1[k], f);
+      for (int e = 0; e < kState; ++e) {
+        const double z2 = z0[k][e] + 2.0 * h[k] * f[e];
+        z0[k][e] = z1[k][e];
+        z1[k][e] = z2;
+      }
+    }
+  double table[kStages][kState];
+  for (int k = 0; k < kStages; ++k) {
+    // Row k of the tableau, overwriting row k−1 in place from its end.
+    double t[kState];
+    derivative(s, z1[k], f);
+    for (int e = 0; e < kState; ++e) t[e] = 0.5 * (z0[k][e] + z1[k][e] + h[k] * f[e]);
+    for (int j = 1; j <= k; ++j) {
+      const double ratio = static_cast<double>(kSubsteps[k]) / kSubsteps[k - j];
+      const double factor = 1.0 / (ratio * ratio - 1.0);
+      for (int e = 0; e < kState; ++e) {
+        const double next = t[e] + (t[e] - table[j - 1][e]) * factor;
+        table[j - 1][e] = t[e];
+        t[e] = next;
+      }
+    }
+    for (int e = 0; e < kState; ++e) table[k][e] = t[e];
+  }
+  State out;
+  for (int e = 0; e < kState; ++e) out[e] = table[kStages - 1][e];
+  return out;
 }
 
 // Back onto the surface with a unit tangent velocity (removes the integration drift, which

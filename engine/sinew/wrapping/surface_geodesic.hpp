@@ -21,6 +21,10 @@
 
 namespace sinew {
 
+// Distance from the z axis. std::hypot's overflow guard costs ~10x a square root, and
+// obstacle coordinates (metres, < 1e150) cannot overflow.
+inline double axis_distance(const Vec3& x) { return std::sqrt(x.x() * x.x() + x.y() * x.y()); }
+
 struct SmoothSurface {
   enum class Kind { ellipsoid, torus };
   Kind kind = Kind::ellipsoid;
@@ -34,13 +38,13 @@ struct SmoothSurface {
   // Ellipsoid Σ xᵢ²/aᵢ² − 1; torus (ρ − R)² + z² − r², ρ = √(x² + y²). Both are < 0 inside.
   double level(const Vec3& x) const {
     if (kind == Kind::ellipsoid) return x.cwiseProduct(x).dot(inverse_square) - 1.0;
-    const double rho = std::hypot(x.x(), x.y());
+    const double rho = axis_distance(x);
     return (rho - ring) * (rho - ring) + x.z() * x.z() - tube * tube;
   }
   Vec3 gradient(const Vec3& x) const {
     if (kind == Kind::ellipsoid) return 2.0 * x.cwiseProduct(inverse_square);
     // ∇[(ρ − R)² + z²] = 2(1 − R/ρ)(x, y, 0) + (0, 0, 2z); ρ ≥ R − r > 0 near the surface.
-    const double rho = std::max(std::hypot(x.x(), x.y()), 1e-300);
+    const double rho = std::max(axis_distance(x), 1e-300);
     const double k = 2.0 * (1.0 - ring / rho);
     return Vec3(k * x.x(), k * x.y(), 2.0 * x.z());
   }
@@ -48,7 +52,7 @@ struct SmoothSurface {
   Vec3 hessian_times(const Vec3& x, const Vec3& v) const {
     if (kind == Kind::ellipsoid) return 2.0 * v.cwiseProduct(inverse_square);
     // ∂²/∂xᵢ∂xⱼ of (ρ − R)² in the x-y plane: 2(1 − R/ρ)δᵢⱼ + 2R xᵢxⱼ/ρ³.
-    const double rho = std::max(std::hypot(x.x(), x.y()), 1e-300);
+    const double rho = std::max(axis_distance(x), 1e-300);
     const double radial = 2.0 * ring * (x.x() * v.x() + x.y() * v.y()) / (rho * rho * rho);
     const double k = 2.0 * (1.0 - ring / rho);
     return Vec3(k * v.x() + radial * x.x(), k * v.y() + radial * x.y(), 2.0 * v.z());
@@ -63,7 +67,7 @@ struct SmoothSurface {
       const double q = x.cwiseProduct(inverse_square).squaredNorm();
       return inverse_square.prod() / (q * q);
     }
-    const double rho = std::max(std::hypot(x.x(), x.y()), 1e-300);
+    const double rho = std::max(axis_distance(x), 1e-300);
     return (rho - ring) / (tube * tube * rho);
   }
   Vec3 unit_normal(const Vec3& x) const { return gradient(x).normalized(); }

@@ -34,7 +34,7 @@ bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube
   const Vec3 d = i - o;
   auto g = [&](double t) {
     const Vec3 x = o + t * d;
-    const double rho = std::hypot(x.x(), x.y());
+    const double rho = axis_distance(x);
     return (rho - ring) * (rho - ring) + x.z() * x.z() - tube * tube;
   };
   double values[kSegmentSamples + 1];
@@ -50,7 +50,7 @@ bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube
     double t = static_cast<double>(k) / kSegmentSamples;
     for (int it = 0; it < 30; ++it) {
       const Vec3 x = o + t * d;
-      const double rho = std::max(std::hypot(x.x(), x.y()), 1e-300);
+      const double rho = std::max(axis_distance(x), 1e-300);
       const double radial = x.x() * d.x() + x.y() * d.y();
       const double g1 = 2.0 * x.dot(d) - 2.0 * ring * radial / rho;
       const double g2 = 2.0 * d.squaredNorm() - 2.0 * ring * (dxy / rho - radial * radial / (rho * rho * rho));
@@ -81,7 +81,7 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
   // otherwise the torus does not act (beyond_ends if the segment cuts the tube).
   if ((o.z() >= 0.0) == (i.z() >= 0.0)) return straight(o, i, enters ? WrapStatus::beyond_ends : WrapStatus::straight);
   const Vec3 cross = o + (o.z() / (o.z() - i.z())) * (i - o);  // where the line meets z = 0
-  const double rho = std::hypot(cross.x(), cross.y());
+  const double rho = axis_distance(cross);
   const bool has_side = side.x() != 0.0 || side.y() != 0.0;
   // The line bears on the tube at the ring's angle where it crosses the plane (its nearest
   // part of the tube). With a side, the torus acts only on the permitted half of the ring
@@ -132,7 +132,7 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     WrapResult r;
     Vec3 middle;
     if (!solve_surface_wrap(surface, o, i, entry, length, r, true, &middle)) return;
-    if (std::hypot(middle.x(), middle.y()) >= ring) return;
+    if (axis_distance(middle) >= ring) return;
     if (segment_enters_torus(o, r.entry, ring, tube, depth) || segment_enters_torus(r.exit, i, ring, tube, depth)) return;
     if (!found || r.length < w.length) {
       w = r;
