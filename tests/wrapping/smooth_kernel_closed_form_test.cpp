@@ -142,22 +142,22 @@ TEST(WrapTorus, ActsOnlyOnLinesThroughItsPlane) {
   EXPECT_TRUE(std::isfinite(in.length));
 }
 
-TEST(WrapEllipsoid, SideHoldsTheLineOnThePermittedSide) {
+TEST(WrapEllipsoid, SideChoosesTheWayRoundOfALineThatEntersIt) {
   const Vec3 radii(1.0, 0.8, 1.5);
-  const Vec3 o(-3, -2, 0), i(3, -2, 0);  // passes below (−y), clear of the ellipsoid
-  EXPECT_EQ(wrap_ellipsoid(o, i, radii, Vec3::Zero()).status, WrapStatus::straight);
-  EXPECT_EQ(wrap_ellipsoid(o, i, radii, Vec3(0, -1, 0)).status, WrapStatus::straight);
-  const WrapResult w = wrap_ellipsoid(o, i, radii, Vec3(0, 1, 0));  // must go round +y
-  ASSERT_EQ(w.status, WrapStatus::wrapped);
-  EXPECT_GT(w.entry.y() + w.exit.y(), 0.0);
-  EXPECT_NEAR(w.entry.z(), 0.0, 1e-9);  // z = 0 is a plane of symmetry
-  EXPECT_GT(w.length, (i - o).norm() + 1.0);
-  // A line through the ellipsoid wraps round the permitted side even if the other is shorter.
+  // A line clear of the ellipsoid is straight whatever the side (OpenSim's WrapEllipsoid acts
+  // only on a segment that meets it).
+  const Vec3 o(-3, -2, 0), i(3, -2, 0);  // passes below (−y)
+  for (const Vec3& side : {Vec3(0, 0, 0), Vec3(0, -1, 0), Vec3(0, 1, 0)})
+    EXPECT_EQ(wrap_ellipsoid(o, i, radii, side).status, WrapStatus::straight);
+  // A line through the ellipsoid wraps round the permitted side even if the other is shorter;
+  // z = 0 is a plane of symmetry of the line and the ellipsoid.
   const WrapResult near = wrap_ellipsoid(Vec3(-3, -0.3, 0), Vec3(3, -0.3, 0), radii, Vec3::Zero());
   const WrapResult far = wrap_ellipsoid(Vec3(-3, -0.3, 0), Vec3(3, -0.3, 0), radii, Vec3(0, 1, 0));
   ASSERT_TRUE(near.wrapped() && far.wrapped());
   EXPECT_LT(near.entry.y(), 0.0);
   EXPECT_GT(far.entry.y(), 0.0);
+  EXPECT_GT(far.entry.y() + far.exit.y(), 0.0);
+  EXPECT_NEAR(far.entry.z(), 0.0, 1e-9);
   EXPECT_GT(far.length, near.length);
 }
 

@@ -271,8 +271,8 @@ void run_properties(bool torus, int cases) {
       ASSERT_LT((g_i + f_i).norm(), kGradientTolerance) << n;
     }
   }
-  // not_converged: an ellipsoid line held round its wrong side where no stationary path on
-  // the permitted side was found (0.3% measured); a torus path whose tangent segment would
+  // not_converged: an ellipsoid line entering on its wrong side where no stationary path on
+  // the permitted side was found (0.12% measured); a torus path whose tangent segment would
   // cut another part of the tube, or which Newton's method does not find from the
   // meridional starts, or which is not a minimum (11.9% measured over these random lines,
   // most of which cross the ring's plane at random; docs/wrapping.md): bounded here.

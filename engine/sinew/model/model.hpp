@@ -157,7 +157,7 @@ struct Obstacle {
   // Cylinders: the side of the axis the line must pass on, a unit vector in the obstacle's
   // x-y plane (e.g. +x); zero = no side preference (wrap only where the straight line
   // would enter the cylinder, the shorter way round). Ellipsoids: any unit vector, the side
-  // of the centre the line must pass on; tori: in the x-y plane, the half of the ring the
+  // of the centre a line that enters the ellipsoid must pass on; tori: in the x-y plane, the half of the ring the
   // line bears on (docs/wrapping.md).
   Vec3 side = Vec3::Zero();
   Vec3 radii = Vec3::Zero();       // m, ellipsoids: semi-axes along the frame's x, y, z

@@ -111,10 +111,11 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
     near = rule;
   }
   const Vec3 toward = near.normalized();
-  // With a side, a line passing the centre on the other side must wrap round the permitted
-  // one (as the cylinder's rule); without, only a line entering the ellipsoid wraps.
+  // Only a segment entering the ellipsoid wraps, side or none (OpenSim's WrapEllipsoid returns
+  // noWrap unless the segment meets it, WrapEllipsoid::wrapLine); the side then chooses the
+  // way round, so a segment entering on the other side goes round the permitted one.
+  if (!enters) return straight(o, i, WrapStatus::straight);
   const bool wrong_side = has_side && toward.dot(side_y) < 0.0;
-  if (!enters && !wrong_side) return straight(o, i, WrapStatus::straight);
   // A path passes on the s side when the middle of its surface part lies on the s side of
   // the straight line (in y, across the line: s's component square to it). The same test as
   // the line's own side above, so a line on the permitted side keeps its natural path.

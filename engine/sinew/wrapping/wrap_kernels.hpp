@@ -57,8 +57,9 @@ WrapResult wrap_cylinder(const Vec3& origin, const Vec3& insertion, double radiu
 // Ellipsoid with semi-axes `radii` along x, y, z (docs/wrapping.md). The surface path is the
 // geodesic between two tangent segments, solved by Newton's method on a shooting problem,
 // started from `warm` when it is a wrapped result of the same line (the previous evaluation)
-// and otherwise from the planar wrap through the centre. `side`: unit vector, the side the
-// line must pass the ellipsoid on (OpenSim's quadrant), or zero for none.
+// and otherwise from the planar wrap through the centre. Only a segment that enters the
+// ellipsoid wraps. `side`: unit vector, the side of the centre such a segment's path must pass
+// on (OpenSim's quadrant), or zero for none.
 WrapResult wrap_ellipsoid(const Vec3& origin, const Vec3& insertion, const Vec3& radii, const Vec3& side,
                           const WrapResult* warm = nullptr);
 
