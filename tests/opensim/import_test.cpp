@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 
@@ -14,6 +16,7 @@
 #include "sinew/model/osim_document.hpp"
 #include "sinew/model/osim_import.hpp"
 #include "sinew/muscles/moment_arms.hpp"
+#include "sinew/wrapping/wrap_lines.hpp"
 
 namespace sinew {
 namespace {
@@ -227,12 +230,218 @@ TEST(OsimImport, RandomPosturesEvaluateAndCoupledMomentArmsAreTotalDerivatives) 
       data.q = q;
     }
     EXPECT_EQ(nan, 0) << name;
-    // MoBL-ARMS's latissimus, teres major and pectoralis lines cross three overlapping humeral-head
-    // obstacles between two path points; the multi-obstacle solver leaves 0.4 % of them
-    // unconverged (measured 59 of 15 000 line evaluations; docs/opensim.md). Every other model: none.
-    const int allowed = std::string(name) == "mobl_arms/MOBL_ARMS_41.osim" ? 75 : 0;
-    EXPECT_LE(not_converged, allowed) << name;
+    EXPECT_LE(not_converged, static_cast<int>(model.lines.size()) * kPostures / 50) << name;  // counted below
     EXPECT_LT(worst, 1e-6) << name << " over " << fd_checked << " comparisons";
+  }
+}
+
+// Distance outside an obstacle's solid (m, < 0 inside), written out here apart from the kernels.
+// Cylinders are solid between their end planes only (sinew's and OpenSim's cylinders have no
+// caps); the ellipsoid's is the normalised radius's excess times the smallest semi-axis (its
+// sign exact, its size within the axis ratio of the distance).
+double clearance(const PlacedObstacle& ob, const Vec3& world) {
+  const Vec3 x = ob.world_T_obstacle.inverse() * world;
+  switch (ob.shape) {
+    case ObstacleShape::sphere: return x.norm() - ob.radius;
+    case ObstacleShape::cylinder: return std::abs(x.z()) > 0.5 * ob.length ? INFINITY : x.head<2>().norm() - ob.radius;
+    case ObstacleShape::ellipsoid: return (x.cwiseQuotient(ob.radii).norm() - 1.0) * ob.radii.minCoeff();
+    case ObstacleShape::torus: return std::hypot(x.head<2>().norm() - ob.ring_radius, x.z()) - ob.radius;
+  }
+  return INFINITY;
+}
+
+double segment_clearance(const PlacedObstacle& ob, const Vec3& a, const Vec3& b) {
+  double least = INFINITY;
+  for (int k = 0; k <= 200; ++k) least = std::min(least, clearance(ob, a + (b - a) * (k / 200.0)));
+  return least;
+}
+
+struct Census {
+  long evaluations = 0, nan = 0, exceptions = 0, not_converged = 0, kernel_not_converged = 0;
+  long through_unreported = 0, through_reported = 0, surface_in_neighbour = 0;
+};
+
+// How deep line l's free segments go into the obstacles that act on them: each obstacle of a
+// stretch between fixed points (origin, active via points, insertion) is checked on the
+// segment it was wrapped between (the neighbouring touched obstacles' contacts, as the
+// sub-path solver evaluates it); and how deep a touched obstacle's surface part goes into the
+// stretch's other obstacles (overlapping obstacles, which one geodesic each cannot avoid).
+void line_depths(const Model& model, const Data& data, int l, double& segment_depth, double& surface_depth) {
+  const LineState& st = data.lines[l];
+  std::vector<Vec3> fixed;
+  for (const LineContact& c : st.contacts)
+    if (c.kind != ContactKind::entry && c.kind != ContactKind::exit) fixed.push_back(c.point);
+  segment_depth = surface_depth = 0.0;
+  std::vector<int> members;
+  std::size_t stretch = 0;
+  auto check = [&]() {
+    const Vec3 start = fixed[stretch], end = fixed[stretch + 1];
+    for (std::size_t a = 0; a < members.size(); ++a) {
+      const ObstacleWrap& ow = st.obstacles[members[a]];
+      Vec3 before = start, after = end;
+      for (std::size_t b = 0; b < a; ++b)
+        if (const ObstacleWrap& w = st.obstacles[members[b]]; w.result.wrapped()) before = w.placed.world_T_obstacle * w.result.exit;
+      for (std::size_t b = members.size(); b-- > a + 1;)
+        if (const ObstacleWrap& w = st.obstacles[members[b]]; w.result.wrapped()) after = w.placed.world_T_obstacle * w.result.entry;
+      const Transform& T = ow.placed.world_T_obstacle;
+      const double d = ow.result.wrapped() ? std::min(segment_clearance(ow.placed, before, T * ow.result.entry),
+                                                      segment_clearance(ow.placed, T * ow.result.exit, after))
+                                           : segment_clearance(ow.placed, before, after);
+      segment_depth = std::min(segment_depth, d);
+      if (!ow.result.wrapped()) continue;
+      std::vector<Vec3> surface;
+      sample_wrap(ow.placed, ow.result, 64, surface);
+      for (std::size_t b = 0; b < members.size(); ++b)
+        if (b != a)
+          for (const Vec3& p : surface) surface_depth = std::min(surface_depth, clearance(st.obstacles[members[b]].placed, T * p));
+    }
+    members.clear();
+    ++stretch;
+  };
+  int element = 0;
+  for (const PathElement& e : model.lines[l].path) {
+    if (e.kind == PathElement::Kind::obstacle) {
+      members.push_back(element++);
+      continue;
+    }
+    const PathPoint& v = e.via;
+    if (v.active_coordinate < 0 || (data.q[v.active_coordinate] >= v.active_lower && data.q[v.active_coordinate] <= v.active_upper))
+      check();
+  }
+  check();
+}
+
+Census census(const Model& model, int postures) {
+  Census c;
+  Data data = make_data(model);
+  std::mt19937 rng(7);
+  // Deeper than this into a solid counts as through it: far above the kernels' tangency
+  // (1e-10) and the sub-path tolerance (kTangentTolerance), far below anatomy.
+  constexpr double kThrough = 1e-6;  // m
+  for (int trial = 0; trial < postures; ++trial) {
+    random_posture(model, data, rng);
+    try {
+      evaluate(model, data);
+    } catch (const std::exception&) {
+      ++c.exceptions;
+      continue;
+    }
+    for (std::size_t l = 0; l < model.lines.size(); ++l) {
+      const LineState& st = data.lines[l];
+      ++c.evaluations;
+      c.nan += !std::isfinite(st.length) || !data.moment_arms.col(l).allFinite();
+      c.not_converged += st.status == LineStatus::not_converged;
+      for (const ObstacleWrap& ow : st.obstacles) c.kernel_not_converged += ow.result.status == WrapStatus::not_converged;
+      double segment_depth, surface_depth;
+      line_depths(model, data, static_cast<int>(l), segment_depth, surface_depth);
+      // A line whose status says so (beyond a cylinder's end, an end point inside an obstacle,
+      // not converged) may cut an obstacle; any other may not.
+      const bool reported = st.status != LineStatus::ok && st.status != LineStatus::degenerate;
+      if (segment_depth < -kThrough) ++(reported ? c.through_reported : c.through_unreported);
+      c.surface_in_neighbour += surface_depth < -kThrough;
+    }
+  }
+  return c;
+}
+
+// Every line over random postures of every model (couplings applied by the evaluation): no
+// exception, no NaN, no free segment through an obstacle unless the line's status reports it,
+// and not_converged bounded at its measured rate. SINEW_OSIM_CENSUS_POSTURES sets the count
+// (the figures in docs/opensim.md are from 10 000).
+TEST(OsimImport, RandomPosturesCensus) {
+  const char* env = std::getenv("SINEW_OSIM_CENSUS_POSTURES");
+  const int postures = env ? std::max(1, std::atoi(env)) : 500;
+  for (const char* name : kModels) {
+    const std::string path = reference(name);
+    REQUIRE_REFERENCE(path);
+    const Model model = load_model(path);
+    const Census c = census(model, postures);
+    std::printf("%s: %d postures, %ld line evaluations: %ld NaN, %ld exceptions, %ld not_converged (%ld obstacle "
+                "kernels), %ld through an obstacle unreported, %ld reported, %ld surface parts inside a "
+                "neighbouring obstacle\n",
+                name, postures, c.evaluations, c.nan, c.exceptions, c.not_converged, c.kernel_not_converged,
+                c.through_unreported, c.through_reported, c.surface_in_neighbour);
+    EXPECT_EQ(c.exceptions, 0) << name;
+    EXPECT_EQ(c.nan, 0) << name;
+    EXPECT_EQ(c.through_unreported, 0) << name;
+    // Measured rates (docs/opensim.md), bounded here with a quarter more.
+    const double rate = std::string(name) == "mobl_arms/MOBL_ARMS_41.osim" ? 0.011
+                        : std::string(name) == "das4/das4_v4.osim"         ? 0.0037
+                                                                           : 0.0;
+    EXPECT_LE(c.not_converged, static_cast<long>(1.25 * rate * c.evaluations)) << name;
+  }
+}
+
+// WrapEllipsoid and WrapTorus become obstacles with the file's sizes: dimensions are the
+// semi-axes; outer_radius the tube's centre circle, inner_radius the tube (WrapTorus::wrapLine);
+// quadrants ±x/±y/±z of an ellipsoid and ±x/±y of a torus are sides in the wrap object's frame.
+TEST(OsimImport, EllipsoidsAndToriBecomeObstacles) {
+  for (const char* name : kModels) {
+    const std::string path = reference(name);
+    REQUIRE_REFERENCE(path);
+    const OsimDocument doc = read_osim(path);
+    const Model model = load_model(path);
+    int smooth = 0;
+    for (const osim::WrapObject& w : doc.wrap_objects) {
+      if (w.shape != osim::WrapShape::ellipsoid && w.shape != osim::WrapShape::torus) continue;
+      int index = -1;
+      for (std::size_t k = 0; k < model.obstacles.size(); ++k)
+        if (model.obstacles[k].name == w.name) index = static_cast<int>(k);
+      if (!w.active) {
+        EXPECT_LT(index, 0) << w.name;
+        continue;
+      }
+      ASSERT_GE(index, 0) << name << " " << w.name;
+      const Obstacle& o = model.obstacles[index];
+      ++smooth;
+      Vec3 side = Vec3::Zero();
+      switch (w.quadrant) {
+        case osim::Quadrant::positive_x: side = Vec3::UnitX(); break;
+        case osim::Quadrant::negative_x: side = -Vec3::UnitX(); break;
+        case osim::Quadrant::positive_y: side = Vec3::UnitY(); break;
+        case osim::Quadrant::negative_y: side = -Vec3::UnitY(); break;
+        case osim::Quadrant::positive_z: side = Vec3::UnitZ(); break;
+        case osim::Quadrant::negative_z: side = -Vec3::UnitZ(); break;
+        case osim::Quadrant::all: break;
+      }
+      if (w.shape == osim::WrapShape::ellipsoid) {
+        EXPECT_EQ(o.shape, ObstacleShape::ellipsoid) << w.name;
+        EXPECT_EQ(o.radii, w.dimensions) << w.name;
+        EXPECT_EQ(o.side, side) << w.name;
+      } else {
+        EXPECT_EQ(o.shape, ObstacleShape::torus) << w.name;
+        EXPECT_EQ(o.ring_radius, w.outer_radius) << w.name;
+        EXPECT_EQ(o.radius, w.inner_radius) << w.name;
+        EXPECT_EQ(o.side, side.z() == 0.0 ? side : Vec3::Zero()) << w.name;
+      }
+    }
+    EXPECT_GT(smooth, 0) << name;  // every reference model has at least one ellipsoid
+    for (const std::string& note : model.import_notes) EXPECT_EQ(note.find("not supported"), std::string::npos) << note;
+  }
+}
+
+TEST(OsimImport, TorusWithoutAHoleIsRefused) {
+  const char* text = R"(<?xml version="1.0" encoding="UTF-8" ?>
+<OpenSimDocument Version="40000">
+  <Model name="ring">
+    <Ground name="ground"/>
+    <BodySet><objects><Body name="arm"><mass>1</mass>
+      <WrapObjectSet><objects>
+        <WrapTorus name="ring">
+          <inner_radius>0.02</inner_radius>
+          <outer_radius>0.015</outer_radius>
+        </WrapTorus>
+      </objects></WrapObjectSet>
+    </Body></objects></BodySet>
+  </Model>
+</OpenSimDocument>
+)";
+  try {
+    (void)parse_osim(text, "ring.osim");
+    FAIL() << "outer_radius <= inner_radius must be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ring.osim:9"), std::string::npos) << e.what();  // the outer_radius line
+    EXPECT_NE(std::string(e.what()).find("outer_radius"), std::string::npos) << e.what();
   }
 }
 

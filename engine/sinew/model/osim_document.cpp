@@ -266,6 +266,11 @@ void read_wrap_objects(Parse& p, const Element* body_element, int body) {
       o.shape = WrapShape::torus;
       o.inner_radius = positive(p.xml, w, "inner_radius");
       o.outer_radius = positive(p.xml, w, "outer_radius");
+      // outer_radius is the radius of the tube's centre circle, inner_radius the tube's
+      // (WrapTorus::wrapLine); OpenSim refuses outer <= inner (connectToModelAndBody).
+      if (!(o.outer_radius > o.inner_radius))
+        p.xml.fail(w->FirstChildElement("outer_radius"), Xml::field(w, "outer_radius"),
+                   "must exceed inner_radius (the ring's radius must leave a hole through the tube)");
     } else {
       p.xml.fail(w, Xml::label(w),
                  "unsupported wrap object type <" + o.type +

@@ -224,9 +224,31 @@ class Importer {
           // The side the line passes the axis on; a quadrant along the axis itself says nothing.
           if (quadrant_axis.z() == 0.0) o.side = quadrant_axis;
           break;
-        default:
-          note(w.line, w.type + " '" + w.name + "': this shape is not supported yet: ignored");
-          continue;
+        case osim::WrapShape::ellipsoid:
+          // OpenSim's `dimensions` are the three semi-axes along the frame's x, y, z
+          // (WrapEllipsoid.h: "the length of the radii of the ellipsoid").
+          o.shape = ObstacleShape::ellipsoid;
+          o.radii = w.dimensions;
+          o.side = quadrant_axis;  // the side of the centre the line passes on (docs/wrapping.md)
+          note(w.line, "WrapEllipsoid '" + w.name +
+                           "': wrapped by the shortest path over it (a geodesic), not OpenSim's planar "
+                           "hybrid/midpoint/axial construction");
+          break;
+        case osim::WrapShape::torus:
+          // OpenSim wraps over a cylinder of radius inner_radius placed at the point of the
+          // circle of radius outer_radius (z = 0) nearest the line (WrapTorus::wrapLine,
+          // findClosestPoint): outer_radius is the tube's centre circle, inner_radius the tube.
+          o.shape = ObstacleShape::torus;
+          o.ring_radius = w.outer_radius;
+          o.radius = w.inner_radius;
+          // ±x / ±y choose the half of the ring (OpenSim's sign test on the nearest point);
+          // OpenSim's ±z tests the line's nearest point's height, which sinew has no rule for.
+          if (quadrant_axis.z() == 0.0) o.side = quadrant_axis;
+          else note(w.line, "WrapTorus '" + w.name + "': its quadrant along the axis is not honoured");
+          note(w.line, "WrapTorus '" + w.name +
+                           "': wrapped by a geodesic over the tube's inner side, not OpenSim's cylinder at "
+                           "the ring's nearest point");
+          break;
       }
       if (m_.obstacles.size() > 0)
         for (const Obstacle& other : m_.obstacles)
@@ -318,8 +340,6 @@ class Importer {
       for (const osim::PathWrap& w : om.wraps) {
         const int obstacle = obstacle_index_[w.wrap_index];
         if (obstacle < 0) continue;  // noted with the wrap object
-        if (w.method != osim::WrapMethod::hybrid && doc_.wrap_objects[w.wrap_index].shape == osim::WrapShape::ellipsoid)
-          note(w.line, "muscle '" + om.name + "': wrap method of '" + w.wrap_object + "' replaced by the shortest path");
         // OpenSim's range: 1-based path points, −1 for the path's first / last point; the wrap
         // applies to one segment between them.
         const int start = w.range_start < 0 ? 0 : w.range_start - 1;
