@@ -121,6 +121,28 @@ TEST(WrapTorus, LineOutsideTheRingIsHeldThroughTheHole) {
   EXPECT_GT(w.length, (i - o).norm());
 }
 
+TEST(WrapTorus, LineThreadedDiagonallyThroughAFatRingTouchesBothSides) {
+  // In the x-z plane the tube's sections are circles of radius r about (±R, 0). From under the
+  // left one to over the right one the string bears on the inner side of both: tangent from
+  // O, arc, the internal common tangent through the centre (2√(R² − r²)), arc, tangent to I;
+  // by the symmetry y → −y the path stays in the plane. Each arc turns
+  // π/2 − acos(r/H) − acos(r/R), from the tangent from O (straight below the centre at H) to
+  // the tangent through the origin.
+  const double ring = 1.0, tube = 0.8, h = 1.0;
+  const Vec3 o(-ring, 0.0, -h), i(ring, 0.0, h);
+  const WrapResult w = wrap_torus(o, i, ring, tube, Vec3::Zero());
+  ASSERT_TRUE(w.wrapped());                // `degenerate`: the line crosses the axis
+  ASSERT_GT(w.first_surface_length, 0.0);  // two contacts
+  const double arc = kPi / 2 - std::acos(tube / h) - std::acos(tube / ring);
+  const double expected = 2.0 * (std::sqrt(h * h - tube * tube) + tube * arc + std::sqrt(ring * ring - tube * tube));
+  EXPECT_NEAR(w.length, expected, 1e-9);
+  EXPECT_NEAR(w.first_surface_length, tube * arc, 1e-9);
+  EXPECT_NEAR(w.second_surface_length, tube * arc, 1e-9);
+  EXPECT_NEAR((w.second_entry - w.first_exit).norm(), 2.0 * std::sqrt(ring * ring - tube * tube), 1e-9);
+  EXPECT_NEAR(w.entry.y(), 0.0, 1e-9);
+  EXPECT_NEAR(w.exit.y(), 0.0, 1e-9);
+}
+
 TEST(WrapTorus, ActsOnlyOnLinesThroughItsPlane) {
   const double ring = 1.0, tube = 0.4;
   // Both above the ring's plane: straight, clear of the tube or cutting it (beyond_ends).

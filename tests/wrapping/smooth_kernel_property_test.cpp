@@ -135,7 +135,7 @@ double polyline(const Vec3& o, const std::vector<Vec3>& p, const Vec3& i) {
 }
 
 struct Counts {
-  int wrapped = 0, gradient_checked = 0, jumps = 0, minimality_checked = 0;
+  int wrapped = 0, gradient_checked = 0, jumps = 0, minimality_checked = 0, two_contacts = 0;
   double least_second_difference = INFINITY;  // over the checked perturbations, / ε²
 };
 
@@ -169,14 +169,38 @@ void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult
   ASSERT_NEAR(s.unit_normal(w.entry).dot(unit_or_zero(w.entry - o)), 0.0, 1e-10) << n;
   ASSERT_NEAR(s.unit_normal(w.exit).dot(unit_or_zero(i - w.exit)), 0.0, 1e-10) << n;
   // C¹ and a geodesic: it leaves along O→entry and, re-integrated independently, arrives at
-  // the exit along exit→I.
+  // the exit along exit→I. A torus path with two contacts: each geodesic so, the straight
+  // crossing of the hole between them tangent at both ends.
   ASSERT_LT((w.tangent - unit_or_zero(w.entry - o)).norm(), 1e-10) << n;
-  const GeodesicState end = reference_geodesic(c, w.entry, w.tangent, w.surface_length);
-  // The error grows with the turning the integration resolves (the curvature bound times
-  // the length): the tolerance is per 5 rad of it.
-  const double resolved = std::max(1.0, w.surface_length * s.max_curvature() / 5.0);
-  ASSERT_LT((end.point - w.exit).norm(), kGeodesicTolerance * scale * resolved) << n;
-  ASSERT_LT((end.tangent - unit_or_zero(i - w.exit)).norm(), 10 * kGeodesicTolerance * resolved) << n;
+  struct Piece {
+    Vec3 start, direction, end, next;  // the geodesic from start along direction to end, then towards next
+    double length;
+  };
+  std::vector<Piece> pieces;
+  if (w.first_surface_length > 0.0) {
+    const Vec3 across = w.second_entry - w.first_exit;
+    ASSERT_NEAR(w.surface_length, w.first_surface_length + across.norm() + w.second_surface_length, 1e-12) << n;
+    ASSERT_NEAR(c.clearance(w.first_exit), 0.0, 1e-10) << n;
+    ASSERT_NEAR(c.clearance(w.second_entry), 0.0, 1e-10) << n;
+    ASSERT_NEAR(s.unit_normal(w.first_exit).dot(unit_or_zero(across)), 0.0, 1e-10) << n;
+    ASSERT_NEAR(s.unit_normal(w.second_entry).dot(unit_or_zero(across)), 0.0, 1e-10) << n;
+    ASSERT_LT((w.second_tangent - unit_or_zero(across)).norm(), 1e-10) << n;
+    ASSERT_GE(c.segment_clearance(w.first_exit, w.second_entry), -kPenetration) << n;
+    pieces.push_back({w.entry, w.tangent, w.first_exit, w.second_entry, w.first_surface_length});
+    pieces.push_back({w.second_entry, w.second_tangent, w.exit, i, w.second_surface_length});
+    ++counts.two_contacts;
+  } else {
+    pieces.push_back({w.entry, w.tangent, w.exit, i, w.surface_length});
+  }
+  GeodesicState end;
+  for (const Piece& piece : pieces) {
+    end = reference_geodesic(c, piece.start, piece.direction, piece.length);
+    // The error grows with the turning the integration resolves (the curvature bound times
+    // the length): the tolerance is per 5 rad of it.
+    const double resolved = std::max(1.0, piece.length * s.max_curvature() / 5.0);
+    ASSERT_LT((end.point - piece.end).norm(), kGeodesicTolerance * scale * resolved) << n;
+    ASSERT_LT((end.tangent - unit_or_zero(piece.next - piece.end)).norm(), 10 * kGeodesicTolerance * resolved) << n;
+  }
   // Not inside the solid anywhere: segments sampled densely, the geodesic at 64 points.
   std::vector<Vec3> pts;
   sample_wrap(c.ob, w, 257, pts);
@@ -273,17 +297,17 @@ void run_properties(bool torus, int cases) {
   }
   // not_converged: an ellipsoid line entering on its wrong side where no stationary path on
   // the permitted side was found (0.12% measured); a torus path whose tangent segment would
-  // cut another part of the tube, or which Newton's method does not find from the
-  // meridional starts, or which is not a minimum (11.9% measured over these random lines,
-  // most of which cross the ring's plane at random; docs/wrapping.md): bounded here.
-  EXPECT_LT(not_converged, torus ? cases * 3 / 20 : cases / 200);
+  // cut another part of the tube even with two contacts, or which Newton's method does not
+  // find from the meridional starts, or which is not a minimum (5.4% measured over these
+  // random lines, most of which cross the ring's plane at random; docs/wrapping.md): bounded.
+  EXPECT_LT(not_converged, torus ? cases * 7 / 100 : cases / 200);
   EXPECT_GT(counts.wrapped, cases / 10);
   EXPECT_GT(counts.minimality_checked, counts.wrapped / 3);
   EXPECT_GT(counts.gradient_checked, cases * 9 / 10);
   EXPECT_LT(counts.jumps, cases / 50);
-  std::printf("%s: %d cases, %d wrapped, %d not_converged; %d minimality checks (least second difference %.3g ε²/r), "
-              "%d gradients, %d jumps\n",
-              torus ? "torus" : "ellipsoid", cases, counts.wrapped, not_converged, counts.minimality_checked,
+  std::printf("%s: %d cases, %d wrapped (%d with two contacts), %d not_converged; %d minimality checks (least second "
+              "difference %.3g ε²/r), %d gradients, %d jumps\n",
+              torus ? "torus" : "ellipsoid", cases, counts.wrapped, counts.two_contacts, not_converged, counts.minimality_checked,
               counts.least_second_difference, counts.gradient_checked, counts.jumps);
 }
 

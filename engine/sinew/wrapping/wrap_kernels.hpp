@@ -35,8 +35,16 @@ struct WrapResult {
                                 // torus: the geodesic's turning ∫ κₙ ds)
   Vec3 tangent = Vec3::Zero();  // unit, obstacle frame: direction of the path at the entry
                                 // (ellipsoid, torus: the geodesic's initial direction)
-  double surface_length = 0.0;  // m, great-circle arc or helix length
+  double surface_length = 0.0;  // m, great-circle arc or helix length (a torus's two contacts:
+                                // entry to exit, both geodesics and the segment between them)
   double length = 0.0;          // m, origin to insertion along the path
+  // Torus only, a line threaded through the hole from one side of the tube to the other: a
+  // second contact. The first geodesic runs `first_surface_length` from the entry to
+  // `first_exit`, the path crosses the hole straight to `second_entry` and the second geodesic
+  // leaves it along `second_tangent` for `second_surface_length` to the exit. Zero
+  // first_surface_length: one contact.
+  double first_surface_length = 0.0, second_surface_length = 0.0;  // m
+  Vec3 first_exit = Vec3::Zero(), second_entry = Vec3::Zero(), second_tangent = Vec3::Zero();
 
   bool wrapped() const { return status == WrapStatus::wrapped || status == WrapStatus::degenerate; }
 };

@@ -33,6 +33,12 @@ void sample_wrap(const PlacedObstacle& ob, const WrapResult& w, int count, std::
   if (ob.shape == ObstacleShape::sphere || ob.shape == ObstacleShape::cylinder) return sample_wrap(w, count, out);
   const SmoothSurface surface = ob.shape == ObstacleShape::ellipsoid ? SmoothSurface::ellipsoid(ob.radii)
                                                                     : SmoothSurface::torus(ob.ring_radius, ob.radius);
+  if (w.first_surface_length > 0.0) {  // two contacts: each geodesic, the hole crossed between
+    const int first = std::max(2, count / 2);
+    sample_geodesic(surface, w.entry, w.tangent, w.first_surface_length, first, out);
+    sample_geodesic(surface, w.second_entry, w.second_tangent, w.second_surface_length, std::max(2, count - first), out);
+    return;
+  }
   sample_geodesic(surface, w.entry, w.tangent, w.surface_length, count, out);
 }
 

@@ -71,6 +71,79 @@ constexpr double kSecondContactDepth = 1e-9;
 constexpr double kStartTurns[] = {0.4, -0.4, 0.8, -0.8, 1.2, -1.2};
 constexpr int kExtraStarts = 6;
 
+// Two contacts. A line threaded diagonally through a thick ring (from under the tube on one
+// side to over it on the other) bears on the inner side of the tube twice, with a straight
+// segment across the hole between: O → geodesic A → hole → geodesic B → I. Each geodesic is
+// the one-contact path between its neighbours (A from O to B's entry, B from A's exit to I);
+// they are solved in turn, each warm-started from its last solution, until neither contact
+// moves (block Gauss–Seidel, as the sub-path solver's sweeps; the length is stationary in the
+// contacts, so its gradient is still the unit-tension force at the entry and exit).
+constexpr int kMaxContactSweeps = 60;
+constexpr double kContactTolerance = 1e-13;  // m per m of tube radius: contact movement in a sweep
+
+template <class MeridionalWrap>
+bool two_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i, const MeridionalWrap& meridional_wrap, const WrapResult* warm, WrapResult& out) {
+  const double ring = surface.ring, tube = surface.tube;
+  const double depth = kSecondContactDepth * tube * tube;
+  // A bears near O's azimuth, B near I's (opposite sides of the hole); from the axis itself,
+  // across from the other end.
+  const bool o_on_axis = axis_distance(o) <= kCollinearTolerance * ring, i_on_axis = axis_distance(i) <= kCollinearTolerance * ring;
+  if (o_on_axis && i_on_axis) return false;
+  double at_a = std::atan2(o.y(), o.x()), at_b = std::atan2(i.y(), i.x());
+  if (o_on_axis) at_a = at_b + std::numbers::pi;
+  if (i_on_axis) at_b = at_a + std::numbers::pi;
+  WrapResult a, b;
+  Vec3 middle_a, middle_b;
+  bool have_a = false, have_b = false;
+  if (warm != nullptr && warm->wrapped() && warm->first_surface_length > 0.0) {
+    have_a = solve_surface_wrap(surface, o, warm->second_entry, warm->entry, warm->first_surface_length, a, true, &middle_a);
+    if (have_a)
+      have_b = solve_surface_wrap(surface, a.exit, i, warm->second_entry, warm->second_surface_length, b, true, &middle_b);
+  }
+  if (!have_a || !have_b) {
+    // Cold: A towards a point of the hole on B's side, then B from A's exit.
+    const Vec3 hole = 0.5 * (ring - tube) * Vec3(std::cos(at_b), std::sin(at_b), 0.0);
+    Vec3 entry;
+    double length = 0.0;
+    meridional_wrap(o, hole, at_a, entry, length);
+    if (!solve_surface_wrap(surface, o, hole, entry, length, a, true, &middle_a)) return false;
+    meridional_wrap(a.exit, i, at_b, entry, length);
+    if (!solve_surface_wrap(surface, a.exit, i, entry, length, b, true, &middle_b)) return false;
+  }
+  bool settled = false;
+  for (int sweep = 0; sweep < kMaxContactSweeps && !settled; ++sweep) {
+    WrapResult next_a = a, next_b = b;
+    if (!solve_surface_wrap(surface, o, b.entry, a.entry, a.surface_length, next_a, true, &middle_a)) return false;
+    if (!solve_surface_wrap(surface, next_a.exit, i, b.entry, b.surface_length, next_b, true, &middle_b)) return false;
+    settled = (next_a.exit - a.exit).norm() + (next_b.entry - b.entry).norm() <= kContactTolerance * tube;
+    a = next_a;
+    b = next_b;
+  }
+  if (!settled) return false;
+  // Both on the inner side, apart, and no segment cutting the tube (a third contact).
+  if (axis_distance(middle_a) >= ring || axis_distance(middle_b) >= ring) return false;
+  const double across = (b.entry - a.exit).norm();
+  if (!(across > kContactTolerance * tube)) return false;
+  if (segment_enters_torus(o, a.entry, ring, tube, depth) || segment_enters_torus(a.exit, b.entry, ring, tube, depth) ||
+      segment_enters_torus(b.exit, i, ring, tube, depth))
+    return false;
+  out = WrapResult{};
+  out.entry = a.entry;
+  out.tangent = a.tangent;
+  out.exit = b.exit;
+  out.first_surface_length = a.surface_length;
+  out.first_exit = a.exit;
+  out.second_entry = b.entry;
+  out.second_tangent = b.tangent;
+  out.second_surface_length = b.surface_length;
+  out.surface_length = a.surface_length + across + b.surface_length;
+  out.length = (a.entry - o).norm() + out.surface_length + (i - b.exit).norm();
+  out.arc_angle = a.arc_angle + b.arc_angle;
+  const Vec3 turn = a.tangent.cross(b.exit.isApprox(i) ? b.tangent : Vec3((i - b.exit).normalized()));
+  out.axis = turn.norm() > 1e-12 ? Vec3(turn.normalized()) : a.axis;
+  return true;
+}
+
 }  // namespace
 
 WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, const Vec3& side, const WrapResult* warm) {
@@ -99,12 +172,13 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
   // beyond the ring is held through the hole (OpenSim's cylinder with its side to the axis).
   if (!enters && rho < ring) return straight(o, i, WrapStatus::straight);
 
-  // Start: the circle wrap in the meridional plane at azimuth `at` (coordinates u along the
-  // ring's radius, v = z), round the inner side of the tube (u < R), as OpenSim's cylinder.
+  // Start: the circle wrap from `from` to `to` in the meridional plane at azimuth `at`
+  // (coordinates u along the ring's radius, v = z), round the inner side of the tube (u < R),
+  // as OpenSim's cylinder.
   const double sense = o.z() > 0.0 ? 1.0 : -1.0;  // top → inner side → bottom is +v-ccw
-  auto meridional_start = [&](double at, Vec3& entry, double& length) {
+  auto meridional_wrap = [&](const Vec3& from, const Vec3& to, double at, Vec3& entry, double& length) {
     const Vec3 e(std::cos(at), std::sin(at), 0.0);
-    const double ou = o.dot(e) - ring, ov = o.z(), iu = i.dot(e) - ring, iv = i.z();
+    const double ou = from.dot(e) - ring, ov = from.z(), iu = to.dot(e) - ring, iv = to.z();
     double ro = std::hypot(ou, ov), ri = std::hypot(iu, iv);
     // A point whose projection falls within the tube's circle has no tangent in this plane:
     // start from a circle point instead (a guess only).
@@ -122,6 +196,7 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     entry = (ring + tube * std::cos(entry_angle)) * e + tube * std::sin(entry_angle) * Vec3::UnitZ();
     length = tube * arc;
   };
+  auto meridional_start = [&](double at, Vec3& entry, double& length) { meridional_wrap(o, i, at, entry, length); };
   // A path is kept when it bears on the inner side (the middle of its surface part inside
   // the ring) and neither tangent segment cuts another part of the torus: that would need a
   // second contact, which one geodesic cannot give (reported, not returned as a path).
@@ -149,11 +224,25 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     consider(entry, length);
   }
   // Newton's method can miss from the meridional start (a line crossing near the tube, ends
-  // at other azimuths): meridional starts turned about the axis either way.
+  // at other azimuths): meridional starts at the ends' azimuths (on a fat torus a line
+  // crossing beyond the ring bears near the azimuth of the end it comes from), then turned
+  // about the axis either way.
+  for (const Vec3* end : {&o, &i}) {
+    if (found || axis_distance(*end) <= kCollinearTolerance * ring) continue;
+    const double at = std::atan2(end->y(), end->x());
+    meridional_start(at, entry, length);
+    consider(entry, length);
+    // and halfway from there to the crossing's azimuth
+    if (!found) {
+      meridional_start(at + 0.5 * std::remainder(angle - at, 2.0 * std::numbers::pi), entry, length);
+      consider(entry, length);
+    }
+  }
   for (int k = 0; k < kExtraStarts && !found; ++k) {
     meridional_start(angle + kStartTurns[k], entry, length);
     consider(entry, length);
   }
+  if (!found) found = two_contacts(surface, o, i, meridional_wrap, warm, w);
   if (!found) return straight(o, i, WrapStatus::not_converged);
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
   return w;
