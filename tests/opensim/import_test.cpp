@@ -364,10 +364,12 @@ TEST(OsimImport, RandomPosturesCensus) {
     EXPECT_EQ(c.exceptions, 0) << name;
     EXPECT_EQ(c.nan, 0) << name;
     EXPECT_EQ(c.through_unreported, 0) << name;
-    // Measured rates (docs/opensim.md), bounded here with a quarter more.
-    const double rate = std::string(name) == "mobl_arms/MOBL_ARMS_41.osim" ? 0.011
-                        : std::string(name) == "das4/das4_v4.osim"         ? 0.0037
-                                                                           : 0.0;
+    // Measured rates over 10 000 postures (docs/opensim.md), bounded here with a quarter more.
+    const std::string model_name = name;
+    const double rate = model_name == "mobl_arms/MOBL_ARMS_41.osim" ? 0.0090
+                        : model_name == "das4/das4_v4.osim"         ? 0.0023
+                        : model_name == "das3/das3_original.osim"   ? 2e-6
+                                                                    : 0.0;
     EXPECT_LE(c.not_converged, static_cast<long>(1.25 * rate * c.evaluations)) << name;
   }
 }

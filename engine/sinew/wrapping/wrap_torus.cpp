@@ -23,44 +23,52 @@ WrapResult straight(const Vec3& o, const Vec3& i, WrapStatus status) {
   return w;
 }
 
-// Samples of the segment when looking for its deepest point in the tube; each sampled local
-// minimum is then refined by Newton's method, so only two minima closer than 1/32 of the
-// segment could be missed.
-constexpr int kSegmentSamples = 32;
-
-// Does the segment o→i enter the solid torus by more than `depth` (m²: g < −depth)?
-// g(t) = (ρ − R)² + z² − r² along it.
+// Does the segment o→i enter the solid torus by more than `depth` (m²: g < −depth, g = (ρ − R)² +
+// z² − r²)? Along x = o + t d the solid is where the quartic
+//   Q(t) = (|x|² + R² − r²)² − 4R²ρ²
+// is negative (the torus's implicit quartic: (ρ − R)² + z² < r² ⟺ |x|² + R² − r² < 2Rρ, both
+// sides positive as R > r), so the segment's deepest points are at the roots of the cubic Q'
+// in (0, 1). Those are bracketed between the roots of the quadratic Q'' (where Q' is
+// monotone) and found by bisection; g is then evaluated there. Exact where sampling the
+// segment missed narrow dips (a line grazing the hole of a fat torus).
 bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube, double depth = 0.0) {
   const Vec3 d = i - o;
+  const double A = d.squaredNorm(), B = 2.0 * o.dot(d), C = o.squaredNorm() + ring * ring - tube * tube;
+  const double a = d.x() * d.x() + d.y() * d.y(), b = 2.0 * (o.x() * d.x() + o.y() * d.y());
+  const double four_r2 = 4.0 * ring * ring;
+  // Q'(t) = 4A² t³ + 6AB t² + (2B² + 4AC − 8R²a) t + 2BC − 4R²b, Q''(t) = 12A² t² + 12AB t + ...
+  const double c3 = 4.0 * A * A, c2 = 6.0 * A * B, c1 = 2.0 * B * B + 4.0 * A * C - 2.0 * four_r2 * a,
+               c0 = 2.0 * B * C - four_r2 * b;
+  auto slope = [&](double t) { return ((c3 * t + c2) * t + c1) * t + c0; };
   auto g = [&](double t) {
     const Vec3 x = o + t * d;
     const double rho = axis_distance(x);
     return (rho - ring) * (rho - ring) + x.z() * x.z() - tube * tube;
   };
-  double values[kSegmentSamples + 1];
-  for (int k = 0; k <= kSegmentSamples; ++k) {
-    values[k] = g(static_cast<double>(k) / kSegmentSamples);
-    if (values[k] < -depth) return true;
+  // Where Q' is monotone: [0, 1] cut at the roots of Q'' = 3c3 t² + 2c2 t + c1.
+  double cuts[4] = {0.0, 1.0, 1.0, 1.0};
+  int n = 1;
+  const double qa = 3.0 * c3, qb = 2.0 * c2, qc = c1, disc = qb * qb - 4.0 * qa * qc;
+  if (qa > 0.0 && disc > 0.0) {
+    const double root = std::sqrt(disc), q = -0.5 * (qb + std::copysign(root, qb));
+    double t1 = q / qa, t2 = q != 0.0 ? qc / q : t1;  // stable quadratic roots (Press et al. 2007, §5.6)
+    if (t1 > t2) std::swap(t1, t2);
+    for (double t : {t1, t2})
+      if (t > 0.0 && t < 1.0) cuts[n++] = t;
   }
-  const double dxy = d.x() * d.x() + d.y() * d.y();
-  for (int k = 1; k < kSegmentSamples; ++k) {
-    if (!(values[k] <= values[k - 1] && values[k] <= values[k + 1])) continue;
-    // Newton on g'(t) = 0 inside the bracket [t_{k-1}, t_{k+1}].
-    const double lo = (k - 1.0) / kSegmentSamples, hi = (k + 1.0) / kSegmentSamples;
-    double t = static_cast<double>(k) / kSegmentSamples;
-    for (int it = 0; it < 30; ++it) {
-      const Vec3 x = o + t * d;
-      const double rho = std::max(axis_distance(x), 1e-300);
-      const double radial = x.x() * d.x() + x.y() * d.y();
-      const double g1 = 2.0 * x.dot(d) - 2.0 * ring * radial / rho;
-      const double g2 = 2.0 * d.squaredNorm() - 2.0 * ring * (dxy / rho - radial * radial / (rho * rho * rho));
-      const double next = g2 > 0.0 ? std::clamp(t - g1 / g2, lo, hi) : (g1 > 0.0 ? lo : hi);
-      if (std::abs(next - t) < 1e-15) break;
-      t = next;
+  cuts[n] = 1.0;
+  for (int k = 0; k < n; ++k) {
+    double lo = cuts[k], hi = cuts[k + 1];
+    double slo = slope(lo), shi = slope(hi);
+    if (!(slo < 0.0 && shi > 0.0)) continue;  // a minimum of Q inside needs Q' from − to +
+    for (int it = 0; it < 60 && hi - lo > 1e-15; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (slope(mid) < 0.0 ? lo : hi) = mid;
     }
-    if (g(t) < -depth) return true;
+    if (g(0.5 * (lo + hi)) < -depth) return true;
   }
-  return false;
+  // The ends themselves (outside for the kernels' callers, but not assumed).
+  return g(0.0) < -depth || g(1.0) < -depth;
 }
 
 // A tangent segment touches the tube at its contact end (g = 0 there, to rounding); one that
