@@ -237,7 +237,7 @@ TEST(LoadModelObstacles, BadShapesAreRefusedNamingTheField) {
   const struct {
     std::string entry, field, words;
   } cases[] = {
-      {head + "radii: [0.02, 0, 0.03]}\n", "obstacles.head.radii", "positive"},
+      {head + "radii: [0.02, 0, 0.03]}\n", "obstacles.head.radii[1]", "must be between"},
       {head + "radii: [0.02, 0.02]}\n", "obstacles.head.radii", ""},
       {head + "radius: 0.02}\n", "obstacles.head.radius", "no such field"},
       {head + "radii: [0.02, 0.02, 0.02], side: [0, 0, 0]}\n", "obstacles.head.side", "zero"},
