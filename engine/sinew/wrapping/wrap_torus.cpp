@@ -222,7 +222,10 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
       found = true;
     }
   };
-  if (warm != nullptr && warm->wrapped() && warm->surface_length > 0.0 &&
+  // A warm start continues the previous path: with two contacts while that stays valid.
+  const bool warm_two = warm != nullptr && warm->wrapped() && warm->first_surface_length > 0.0;
+  if (warm_two) found = two_contacts(surface, o, i, meridional_wrap, warm, w);
+  if (!found && !warm_two && warm != nullptr && warm->wrapped() && warm->surface_length > 0.0 &&
       std::cos(std::atan2(warm->entry.y(), warm->entry.x()) - angle) > 0.0)
     consider(warm->entry, warm->surface_length);
   Vec3 entry;
@@ -250,7 +253,7 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     meridional_start(angle + kStartTurns[k], entry, length);
     consider(entry, length);
   }
-  if (!found) found = two_contacts(surface, o, i, meridional_wrap, warm, w);
+  if (!found) found = two_contacts(surface, o, i, meridional_wrap, nullptr, w);
   if (!found) return straight(o, i, WrapStatus::not_converged);
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
   return w;
