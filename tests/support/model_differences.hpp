@@ -146,6 +146,8 @@ inline std::string differences(const Model& a, const Model& b) {
     d.same(x.body_T_obstacle, y.body_T_obstacle, w + ".body_T_obstacle");
     d.same(x.radius, y.radius, w + ".radius");
     d.same(x.length, y.length, w + ".length");
+    d.same(x.radii, y.radii, w + ".radii");
+    d.same(x.ring_radius, y.ring_radius, w + ".ring_radius");
     d.same(x.side, y.side, w + ".side");
   }
   d.same(a.muscles.size(), b.muscles.size(), "muscles.size");

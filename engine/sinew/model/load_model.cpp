@@ -1,6 +1,7 @@
 // Model file loader: YAML text -> validated Model in SI units (docs/model_file.md).
 #include "sinew/model/load_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -586,7 +587,9 @@ class Loader {
     for (size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       std::string field = "obstacles[" + std::to_string(i) + "]";
-      r_.allow_only(n, {"name", "body", "shape", "centre", "rotation", "radius", "axis", "length", "side"}, field);
+      r_.allow_only(n, {"name", "body", "shape", "centre", "rotation", "radius", "axis", "length", "side", "radii",
+                        "ring_radius", "tube_radius"},
+                    field);
       Obstacle o;
       o.name = r_.text(r_.require(n, "name", field), field + ".name");
       field = "obstacles." + o.name;
@@ -595,48 +598,76 @@ class Loader {
       const YAML::Node shape = r_.require(n, "shape", field);
       const std::string s = r_.text(shape, field + ".shape");
       o.body_T_obstacle.translation = r_.vec3(r_.require(n, "centre", field), field + ".centre", u_.length, limits::kPosition);
-      // The obstacle frame given whole (as a written model gives it), or built from the axis.
+      // The obstacle frame given whole (as a written model gives it), or, for the shapes with an
+      // axis, built from it.
       const bool rotated = static_cast<bool>(n["rotation"]);
       if (rotated) {
         if (n["axis"]) r_.fail(n["axis"], field + ".axis", "give either 'rotation' or 'axis', not both");
         o.body_T_obstacle.rotation = r_.rotation(n["rotation"], field + ".rotation");
       }
-      o.radius = r_.number(r_.require(n, "radius", field), field + ".radius", u_.length, limits::kSize);
-      // Each shape's own fields. Shapes to come (ellipsoid: radii; torus: two radii) go here,
-      // their frame given by `rotation` as above.
-      if (s == "sphere") {
-        o.shape = ObstacleShape::sphere;
-        for (const char* k : {"axis", "length", "side"})
-          if (n[k]) r_.fail(n[k], field + "." + k, "only cylinders have this field");
-      } else if (s == "cylinder") {
-        o.shape = ObstacleShape::cylinder;
-        o.length = r_.number(r_.require(n, "length", field), field + ".length", u_.length, limits::kSize);
+      // Fields each shape takes besides name, body, shape, centre and rotation.
+      auto only = [&](std::initializer_list<const char*> own) {
+        for (const char* k : {"radius", "axis", "length", "side", "radii", "ring_radius", "tube_radius"})
+          if (n[k] && std::find_if(own.begin(), own.end(), [&](const char* o) { return std::string(o) == k; }) == own.end())
+            r_.fail(n[k], field + "." + k, "a " + s + " has no such field");
+      };
+      auto size = [&](const char* key) {
+        return r_.number(r_.require(n, key, field), field + "." + key, u_.length, limits::kSize);
+      };
+      // Cylinder and torus: with `rotation`, the axis is the frame's z and `side` a direction in
+      // the obstacle frame square to it; else z along `axis` and x towards `side` (body frame;
+      // its component square to the axis), or any perpendicular.
+      auto axial_frame = [&]() {
         if (rotated) {
-          // `side` in the obstacle frame: a direction in its x-y plane (the axis is z).
           if (n["side"]) {
             const Vec3 side = unit_direction(n["side"], field + ".side");
             if (std::abs(side.z()) > kParallelTolerance)
               r_.fail(n["side"], field + ".side", "with 'rotation', the side is in the obstacle frame: perpendicular to its z axis");
             o.side = side;
           }
-        } else {
-          const YAML::Node axis_node = r_.require(n, "axis", field);
-          Vec3 axis = direction(axis_node, field + ".axis");
-          // Obstacle frame: z along the axis, x towards the permitted side (or any perpendicular).
-          Vec3 x = axis.unitOrthogonal();
-          if (n["side"]) {
-            Vec3 side = direction(n["side"], field + ".side");
-            side -= side.dot(axis) * axis;
-            if (side.norm() < 1e-9) r_.fail(n["side"], field + ".side", "must not be parallel to the axis");
-            x = side.normalized();
-            o.side = Vec3::UnitX();
-          }
-          o.body_T_obstacle.rotation.col(0) = x;
-          o.body_T_obstacle.rotation.col(1) = axis.cross(x);
-          o.body_T_obstacle.rotation.col(2) = axis;
+          return;
         }
+        const YAML::Node axis_node = r_.require(n, "axis", field);
+        Vec3 axis = direction(axis_node, field + ".axis");
+        Vec3 x = axis.unitOrthogonal();
+        if (n["side"]) {
+          Vec3 side = direction(n["side"], field + ".side");
+          side -= side.dot(axis) * axis;
+          if (side.norm() < 1e-9) r_.fail(n["side"], field + ".side", "must not be parallel to the axis");
+          x = side.normalized();
+          o.side = Vec3::UnitX();
+        }
+        o.body_T_obstacle.rotation.col(0) = x;
+        o.body_T_obstacle.rotation.col(1) = axis.cross(x);
+        o.body_T_obstacle.rotation.col(2) = axis;
+      };
+      if (s == "sphere") {
+        only({"radius"});
+        o.shape = ObstacleShape::sphere;
+        o.radius = size("radius");
+      } else if (s == "cylinder") {
+        only({"radius", "axis", "length", "side"});
+        o.shape = ObstacleShape::cylinder;
+        o.radius = size("radius");
+        o.length = size("length");
+        axial_frame();
+      } else if (s == "ellipsoid") {
+        only({"radii", "side"});
+        o.shape = ObstacleShape::ellipsoid;
+        o.radii = r_.vec3(r_.require(n, "radii", field), field + ".radii", u_.length, limits::kSize);
+        // The side in the obstacle frame (the body frame when no rotation is given).
+        if (n["side"]) o.side = unit_direction(n["side"], field + ".side");
+      } else if (s == "torus") {
+        only({"ring_radius", "tube_radius", "axis", "side"});
+        o.shape = ObstacleShape::torus;
+        o.ring_radius = size("ring_radius");
+        o.radius = size("tube_radius");
+        if (!(o.radius < o.ring_radius))
+          r_.fail(n["tube_radius"], field + ".tube_radius", "must be smaller than ring_radius (the torus needs a hole)");
+        axial_frame();
       } else {
-        r_.fail(shape, field + ".shape", "unknown shape '" + s + "'" + suggest(s, {"sphere", "cylinder"}));
+        r_.fail(shape, field + ".shape",
+                "unknown shape '" + s + "'" + suggest(s, {"sphere", "cylinder", "ellipsoid", "torus"}));
       }
       m_.obstacles.push_back(o);
     }

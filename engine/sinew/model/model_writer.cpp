@@ -294,16 +294,25 @@ class Writer {
     out_ << "obstacles:\n";
     for (const Obstacle& o : m_.obstacles) {
       out_ << "  - {name: " << quoted(o.name) << ", body: " << quoted(m_.bodies[o.body].name);
-      // The frame is written whole, last; a cylinder's needs it (its axis is the frame's z).
-      const bool cylinder = o.shape == ObstacleShape::cylinder;
-      out_ << ", shape: " << (cylinder ? "cylinder" : "sphere") << ", centre: " << vec(o.body_T_obstacle.translation);
-      out_ << ", radius: " << num(o.radius);
-      if (cylinder) {
-        out_ << ", length: " << num(o.length);
-        if (o.side != Vec3::Zero()) out_ << ", side: " << vec(o.side);
+      // The frame is written whole, last; a cylinder's or torus's needs it (its axis is the
+      // frame's z), and every side is then read in the obstacle frame.
+      const char* shape = "sphere";
+      switch (o.shape) {
+        case ObstacleShape::sphere: shape = "sphere"; break;
+        case ObstacleShape::cylinder: shape = "cylinder"; break;
+        case ObstacleShape::ellipsoid: shape = "ellipsoid"; break;
+        case ObstacleShape::torus: shape = "torus"; break;
       }
-      // Shapes to come (ellipsoid, torus) add their own fields here.
-      if (cylinder || o.body_T_obstacle.rotation != Mat3::Identity())
+      out_ << ", shape: " << shape << ", centre: " << vec(o.body_T_obstacle.translation);
+      switch (o.shape) {
+        case ObstacleShape::sphere: out_ << ", radius: " << num(o.radius); break;
+        case ObstacleShape::cylinder: out_ << ", radius: " << num(o.radius) << ", length: " << num(o.length); break;
+        case ObstacleShape::ellipsoid: out_ << ", radii: " << vec(o.radii); break;
+        case ObstacleShape::torus: out_ << ", ring_radius: " << num(o.ring_radius) << ", tube_radius: " << num(o.radius); break;
+      }
+      if (o.shape != ObstacleShape::sphere && o.side != Vec3::Zero()) out_ << ", side: " << vec(o.side);
+      const bool axial = o.shape == ObstacleShape::cylinder || o.shape == ObstacleShape::torus;
+      if (axial || o.body_T_obstacle.rotation != Mat3::Identity())
         out_ << ",\n     rotation: " << rotation(o.body_T_obstacle.rotation);
       out_ << "}\n";
     }

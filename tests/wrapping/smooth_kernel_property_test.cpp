@@ -1,0 +1,363 @@
+// Ellipsoid and torus kernels over many random configurations, every check on every case:
+// finite, rarely the failure status, non-penetrating (the sampled path stays outside the
+// solid), tangent and C¹ at the contacts, a geodesic (re-integrated here by an independent
+// integrator), locally shortest (valid nearby paths are never shorter), Lipschitz in the
+// endpoints away from the documented jumps, and with gradient equal to minus the
+// unit-tension force (central finite differences).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sinew/wrapping/surface_geodesic.hpp"
+#include "sinew/wrapping/wrap_path.hpp"
+#include "test_support.hpp"
+
+namespace sinew {
+namespace {
+
+using test::Rng;
+using test::unit_or_zero;
+
+constexpr double kPenetration = 1e-9;  // m (scale ~1), allowed entry into the solid
+constexpr double kStep = 1e-6;         // finite-difference step
+constexpr double kGradientTolerance = 1e-6;
+
+// The shapes' solids written out independently of the kernels: > 0 outside.
+double ellipsoid_clearance(const Vec3& radii, const Vec3& p) { return p.cwiseQuotient(radii).norm() - 1.0; }
+double torus_clearance(double ring, double tube, const Vec3& p) {
+  return std::hypot(std::hypot(p.x(), p.y()) - ring, p.z()) - tube;
+}
+
+struct Case {
+  PlacedObstacle ob;
+  double clearance(const Vec3& p) const {
+    return ob.shape == ObstacleShape::ellipsoid ? ellipsoid_clearance(ob.radii, p)
+                                                : torus_clearance(ob.ring_radius, ob.radius, p);
+  }
+  // Smallest clearance over a densely sampled segment.
+  double segment_clearance(const Vec3& a, const Vec3& b) const {
+    double m = INFINITY;
+    for (int k = 0; k <= 400; ++k) m = std::min(m, clearance(a + (b - a) * (k / 400.0)));
+    return m;
+  }
+  WrapResult eval(const Vec3& o, const Vec3& i, const WrapResult* warm = nullptr) const {
+    return wrap_placed(ob, o, i, warm);
+  }
+  SmoothSurface surface() const {
+    return ob.shape == ObstacleShape::ellipsoid ? SmoothSurface::ellipsoid(ob.radii)
+                                                : SmoothSurface::torus(ob.ring_radius, ob.radius);
+  }
+};
+
+Case random_case(bool torus, Rng& rng) {
+  Case c;
+  if (torus) {
+    c.ob.shape = ObstacleShape::torus;
+    c.ob.ring_radius = rng.uniform(0.6, 1.5);
+    c.ob.radius = rng.uniform(0.15, 0.8) * c.ob.ring_radius;
+    const double a = rng.uniform(-3.2, 3.2);
+    c.ob.side = rng.uniform(0, 1) < 0.5 ? Vec3::Zero() : Vec3(std::cos(a), std::sin(a), 0);
+  } else {
+    c.ob.shape = ObstacleShape::ellipsoid;
+    c.ob.radii = Vec3(rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5));
+    c.ob.side = rng.uniform(0, 1) < 0.7 ? Vec3::Zero() : rng.unit();
+  }
+  return c;
+}
+
+// The geodesic from x along unit v for `length`, by classical Runge–Kutta (Hairer et al.
+// 1993, §II.1) on x'' = −(vᵀ∇²F v)∇F/|∇F|² with the surface's gradient and Hessian written
+// out here, steps of 1/100 of the curvature radius, Richardson-extrapolated from steps h
+// and 2h (RK4's error ∝ h⁴): independent of the kernels' extrapolation integrator.
+struct Field {
+  const Case& c;
+  Vec3 gradient(const Vec3& x) const {
+    if (c.ob.shape == ObstacleShape::ellipsoid) return 2.0 * x.cwiseQuotient(c.ob.radii.cwiseProduct(c.ob.radii));
+    const double rho = std::hypot(x.x(), x.y()), k = 2.0 * (1.0 - c.ob.ring_radius / rho);
+    return Vec3(k * x.x(), k * x.y(), 2.0 * x.z());
+  }
+  double hessian_form(const Vec3& x, const Vec3& v) const {
+    if (c.ob.shape == ObstacleShape::ellipsoid) return 2.0 * v.cwiseQuotient(c.ob.radii).squaredNorm();
+    const double rho = std::hypot(x.x(), x.y()), radial = x.x() * v.x() + x.y() * v.y();
+    return 2.0 * (1.0 - c.ob.ring_radius / rho) * (v.x() * v.x() + v.y() * v.y()) +
+           2.0 * c.ob.ring_radius * radial * radial / (rho * rho * rho) + 2.0 * v.z() * v.z();
+  }
+  Eigen::Matrix<double, 6, 1> rate(const Eigen::Matrix<double, 6, 1>& y) const {
+    const Vec3 x = y.head<3>(), v = y.tail<3>(), g = gradient(x);
+    Eigen::Matrix<double, 6, 1> d;
+    d << v, -(hessian_form(x, v) / g.squaredNorm()) * g;
+    return d;
+  }
+  Eigen::Matrix<double, 6, 1> run(const Vec3& x, const Vec3& v, double length, int steps) const {
+    Eigen::Matrix<double, 6, 1> y;
+    y << x, v;
+    const double h = length / steps;
+    for (int k = 0; k < steps; ++k) {
+      const auto k1 = rate(y), k2 = rate(y + 0.5 * h * k1), k3 = rate(y + 0.5 * h * k2), k4 = rate(y + h * k3);
+      y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    return y;
+  }
+};
+
+GeodesicState reference_geodesic(const Case& c, const Vec3& x, const Vec3& v, double length) {
+  const double curvature = c.surface().max_curvature();
+  const int steps = 2 * std::max(8, static_cast<int>(std::ceil(100.0 * length * curvature / 2.0)));
+  const Field f{c};
+  const auto fine = f.run(x, v, length, steps), coarse = f.run(x, v, length, steps / 2);
+  const auto y = (16.0 * fine - coarse) / 15.0;
+  return {y.head<3>(), y.tail<3>().normalized()};
+}
+
+// The surface point near `x` on O's horizon (where O→point is tangent): x is moved along the
+// surface in the direction O→x until ∇F·(x − O) = 0 (secant iterations).
+Vec3 on_horizon(const SmoothSurface& s, const Vec3& o, Vec3 x) {
+  x = s.project(x);
+  const Vec3 u = unit_or_zero(x - o);
+  auto h = [&](double lambda) {
+    const Vec3 p = s.project(x + lambda * u);
+    return s.unit_normal(p).dot(unit_or_zero(p - o));
+  };
+  double l0 = 0.0, l1 = 1e-4 * s.size(), h0 = h(l0), h1 = h(l1);
+  for (int k = 0; k < 20 && std::abs(h1) > 1e-15 && h1 != h0; ++k) {
+    const double l2 = l1 - h1 * (l1 - l0) / (h1 - h0);
+    l0 = l1, h0 = h1, l1 = l2, h1 = h(l1);
+  }
+  return s.project(x + l1 * u);
+}
+
+// Length of O → samples → I.
+double polyline(const Vec3& o, const std::vector<Vec3>& p, const Vec3& i) {
+  double l = (p.front() - o).norm() + (i - p.back()).norm();
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) l += (p[k + 1] - p[k]).norm();
+  return l;
+}
+
+struct Counts {
+  int wrapped = 0, gradient_checked = 0, jumps = 0, minimality_checked = 0, two_contacts = 0;
+  double least_second_difference = INFINITY;  // over the checked perturbations, / ε²
+};
+
+// The integration error the kernels are built to (surface_geodesic.cpp): ~2e-10 of the
+// smallest radius; the checks against the independent integrator allow 1e-9.
+constexpr double kGeodesicTolerance = 1e-9;
+// Second differences of the length at perturbation ε: a local minimum has them ≥ 0 up to
+// O(ε⁴) and the polyline's discretisation (the sampled geodesic is not the discrete
+// polyline's own minimum); allowed below zero by this, times ε² (a saddle gives ~ −ε²/r).
+constexpr double kSecondDifferenceTolerance = 1e-3;
+
+// Whether the case's path is required to be a local minimum: no side, or a side the line
+// already passes on (its natural path; a line held round its wrong side by the rule is
+// stationary only).
+bool minimum_required(const Case& c, const Vec3& o, const Vec3& i, const WrapResult& w) {
+  if (c.ob.side.squaredNorm() == 0.0) return true;
+  PlacedObstacle free = c.ob;
+  free.side = Vec3::Zero();
+  const WrapResult natural = wrap_placed(free, o, i);
+  return natural.wrapped() && (natural.entry - w.entry).norm() < 1e-8 * obstacle_scale(c.ob);
+}
+
+void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult& w, Rng& rng, Counts& counts, int n) {
+  const SmoothSurface s = c.surface();
+  const double scale = obstacle_scale(c.ob);
+  // The path's parts add up, the contacts are on the surface and tangent to the segments.
+  ASSERT_NEAR(w.length, (w.entry - o).norm() + w.surface_length + (i - w.exit).norm(), 1e-12 * (1 + w.length)) << n;
+  ASSERT_GT(w.surface_length, 0.0) << n;
+  ASSERT_NEAR(c.clearance(w.entry), 0.0, 1e-10) << n;
+  ASSERT_NEAR(c.clearance(w.exit), 0.0, 1e-10) << n;
+  ASSERT_NEAR(s.unit_normal(w.entry).dot(unit_or_zero(w.entry - o)), 0.0, 1e-10) << n;
+  ASSERT_NEAR(s.unit_normal(w.exit).dot(unit_or_zero(i - w.exit)), 0.0, 1e-10) << n;
+  // C¹ and a geodesic: it leaves along O→entry and, re-integrated independently, arrives at
+  // the exit along exit→I. A torus path with two contacts: each geodesic so, the straight
+  // crossing of the hole between them tangent at both ends.
+  ASSERT_LT((w.tangent - unit_or_zero(w.entry - o)).norm(), 1e-10) << n;
+  struct Piece {
+    Vec3 start, direction, end, next;  // the geodesic from start along direction to end, then towards next
+    double length;
+  };
+  std::vector<Piece> pieces;
+  if (w.first_surface_length > 0.0) {
+    const Vec3 across = w.second_entry - w.first_exit;
+    ASSERT_NEAR(w.surface_length, w.first_surface_length + across.norm() + w.second_surface_length, 1e-12) << n;
+    ASSERT_NEAR(c.clearance(w.first_exit), 0.0, 1e-10) << n;
+    ASSERT_NEAR(c.clearance(w.second_entry), 0.0, 1e-10) << n;
+    ASSERT_NEAR(s.unit_normal(w.first_exit).dot(unit_or_zero(across)), 0.0, 1e-10) << n;
+    ASSERT_NEAR(s.unit_normal(w.second_entry).dot(unit_or_zero(across)), 0.0, 1e-10) << n;
+    ASSERT_LT((w.second_tangent - unit_or_zero(across)).norm(), 1e-10) << n;
+    ASSERT_GE(c.segment_clearance(w.first_exit, w.second_entry), -kPenetration) << n;
+    pieces.push_back({w.entry, w.tangent, w.first_exit, w.second_entry, w.first_surface_length});
+    pieces.push_back({w.second_entry, w.second_tangent, w.exit, i, w.second_surface_length});
+    ++counts.two_contacts;
+  } else {
+    pieces.push_back({w.entry, w.tangent, w.exit, i, w.surface_length});
+  }
+  GeodesicState end;
+  for (const Piece& piece : pieces) {
+    end = reference_geodesic(c, piece.start, piece.direction, piece.length);
+    // The error grows with the turning the integration resolves (the curvature bound times
+    // the length): the tolerance is per 5 rad of it.
+    const double resolved = std::max(1.0, piece.length * s.max_curvature() / 5.0);
+    ASSERT_LT((end.point - piece.end).norm(), kGeodesicTolerance * scale * resolved) << n;
+    ASSERT_LT((end.tangent - unit_or_zero(piece.next - piece.end)).norm(), 10 * kGeodesicTolerance * resolved) << n;
+  }
+  // Not inside the solid anywhere: segments sampled densely, the geodesic at 64 points.
+  std::vector<Vec3> pts;
+  sample_wrap(c.ob, w, 257, pts);
+  ASSERT_GE(c.segment_clearance(o, w.entry), -kPenetration) << n;
+  ASSERT_GE(c.segment_clearance(w.exit, i), -kPenetration) << n;
+  for (const Vec3& p : pts) ASSERT_NEAR(c.clearance(p), 0.0, kPenetration) << n;
+  // Locally shortest: move the contacts along the horizons of O and I (the segments stay
+  // tangent, so the path stays valid) and bend the surface part sideways by a smooth bump;
+  // the same discretisation of the unperturbed path is never longer.
+  if (w.status != WrapStatus::wrapped || !minimum_required(c, o, i, w)) return;
+  ++counts.minimality_checked;
+  const double base = polyline(o, pts, i);
+  const int m = static_cast<int>(pts.size()) - 1;
+  // Second differences L(+ε) + L(−ε) − 2L(0) cancel the discretisation's first-order term:
+  // a local minimum has them >= 0 for every direction of perturbation.
+  for (int trial = 0; trial < 3; ++trial) {
+    const double eps = 1e-3 * scale;
+    const double ea = rng.uniform(-eps, eps), eb = rng.uniform(-eps, eps), bump = rng.uniform(-eps, eps);
+    double sum = 0.0;
+    for (double sign : {1.0, -1.0}) {
+      const Vec3 entry = on_horizon(s, o, w.entry + sign * ea * s.unit_normal(w.entry).cross(w.tangent));
+      const Vec3 exit = on_horizon(s, i, w.exit + sign * eb * s.unit_normal(w.exit).cross(end.tangent));
+      std::vector<Vec3> moved(pts.size());
+      for (int k = 0; k <= m; ++k) {
+        const double f = static_cast<double>(k) / m;
+        const Vec3 t = unit_or_zero(pts[std::min(k + 1, m)] - pts[std::max(k - 1, 0)]);
+        const Vec3 b = s.unit_normal(pts[k]).cross(t);
+        moved[k] = s.project(pts[k] + (1 - f) * (entry - w.entry) + f * (exit - w.exit) +
+                             sign * bump * std::sin(3.14159265358979 * f) * b);
+      }
+      moved.front() = entry;
+      moved.back() = exit;
+      sum += polyline(o, moved, i);
+    }
+    const double second = (sum - 2.0 * base) / (eps * eps) * scale;  // dimensionless
+    counts.least_second_difference = std::min(counts.least_second_difference, second);
+    ASSERT_GE(second, -kSecondDifferenceTolerance) << n << " trial " << trial;
+  }
+}
+
+void run_properties(bool torus, int cases) {
+  Rng rng;
+  Counts counts;
+  int not_converged = 0;
+  for (int n = 0; n < cases; ++n) {
+    const Case c = random_case(torus, rng);
+    Vec3 o, i;
+    do o = rng.in_box(3.0); while (c.clearance(o) < 0.01);
+    do i = rng.in_box(3.0); while (c.clearance(i) < 0.01);
+    if (torus && rng.uniform(0, 1) < 0.8 && o.z() * i.z() > 0) i.z() = -i.z();  // mostly through the plane
+    if (c.clearance(i) < 0.01) continue;
+    const WrapResult w = c.eval(o, i);
+    ASSERT_TRUE(std::isfinite(w.length) && test::finite(w.entry) && test::finite(w.exit) && test::finite(w.axis)) << n;
+    ASSERT_GE(w.length, (i - o).norm() - 1e-12) << n;
+    ASSERT_NE(w.status, WrapStatus::endpoint_inside) << n;
+    not_converged += w.status == WrapStatus::not_converged;
+    if (w.status == WrapStatus::straight) {
+      ASSERT_GE(c.segment_clearance(o, i), -kPenetration) << n;
+    }
+    if (w.wrapped()) {
+      ++counts.wrapped;
+      check_wrapped(c, o, i, w, rng, counts, n);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+    // Lipschitz in each endpoint (warm-started, as along a motion): a shortest path's length
+    // moves no more than the endpoint, except where the rules switch the contact (a status
+    // change, or the contact jumping to another side).
+    const Vec3 d = rng.unit() * kStep;
+    for (const WrapResult& m : {c.eval(o + d, i, &w), c.eval(o, i + d, &w)}) {
+      if (std::abs(m.length - w.length) <= kStep * (1 + 1e-6) + 1e-12) continue;
+      const bool switched = m.status != w.status || (m.wrapped() && (m.entry - w.entry).norm() > 1e-3);
+      EXPECT_TRUE(switched) << n << " " << w.length << " " << m.length;
+      ++counts.jumps;
+    }
+    // Gradient = −(unit-tension force) where all 12 evaluations keep the same contact.
+    const Vec3 f_o = unit_or_zero((w.wrapped() ? w.entry : i) - o);
+    const Vec3 f_i = unit_or_zero((w.wrapped() ? w.exit : o) - i);
+    bool same = true;
+    Vec3 g_o, g_i;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = Vec3::Unit(k) * kStep;
+      const WrapResult a = c.eval(o + e, i, &w), b = c.eval(o - e, i, &w), a2 = c.eval(o, i + e, &w),
+                       b2 = c.eval(o, i - e, &w);
+      for (const WrapResult* r : {&a, &b, &a2, &b2})
+        same = same && r->status == w.status && (!w.wrapped() || (r->entry - w.entry).norm() < 1e-3);
+      g_o[k] = (a.length - b.length) / (2 * kStep);
+      g_i[k] = (a2.length - b2.length) / (2 * kStep);
+    }
+    if (same) {
+      ++counts.gradient_checked;
+      ASSERT_LT((g_o + f_o).norm(), kGradientTolerance) << n;
+      ASSERT_LT((g_i + f_i).norm(), kGradientTolerance) << n;
+    }
+  }
+  // not_converged: an ellipsoid line entering on its wrong side where no stationary path on
+  // the permitted side was found (0.12% measured); a torus path whose tangent segment would
+  // cut another part of the tube even with two contacts, or which Newton's method does not
+  // find from the meridional starts, or which is not a minimum (5.4% measured over these
+  // random lines, most of which cross the ring's plane at random; docs/wrapping.md): bounded.
+  EXPECT_LT(not_converged, torus ? cases * 7 / 100 : cases / 200);
+  EXPECT_GT(counts.wrapped, cases / 10);
+  EXPECT_GT(counts.minimality_checked, counts.wrapped / 3);
+  EXPECT_GT(counts.gradient_checked, cases * 9 / 10);
+  EXPECT_LT(counts.jumps, cases / 50);
+  std::printf("%s: %d cases, %d wrapped (%d with two contacts), %d not_converged; %d minimality checks (least second "
+              "difference %.3g ε²/r), %d gradients, %d jumps\n",
+              torus ? "torus" : "ellipsoid", cases, counts.wrapped, counts.two_contacts, not_converged, counts.minimality_checked,
+              counts.least_second_difference, counts.gradient_checked, counts.jumps);
+}
+
+// Fewer cases than the closed-form kernels' test::kRandomCases: every case runs ~20 kernel
+// calls of 5–25 µs (cold, warm) plus the independent integration and the perturbations;
+// 20 000 ellipsoid and 10 000 torus cases take ~15 s each on the development machine
+// (100 000 took 66 s and 150 s of CPU).
+constexpr int kEllipsoidCases = test::kRandomCases / 5;
+constexpr int kTorusCases = test::kRandomCases / 10;
+
+TEST(WrapEllipsoidProperties, RandomConfigurations) { run_properties(false, kEllipsoidCases); }
+
+TEST(WrapTorusProperties, RandomConfigurations) { run_properties(true, kTorusCases); }
+
+TEST(WrapSmoothProperties, WarmStartAgreesWithColdStart) {
+  Rng rng;
+  for (bool torus : {false, true})
+    for (int n = 0; n < test::kRandomCases / 100; ++n) {
+      const Case c = random_case(torus, rng);
+      Vec3 o, i;
+      do o = rng.in_box(3.0); while (c.clearance(o) < 0.01);
+      do i = rng.in_box(3.0); while (c.clearance(i) < 0.01 || (torus && i.z() * o.z() > 0));
+      const WrapResult cold = c.eval(o, i);
+      if (!cold.wrapped()) continue;
+      const Vec3 d = rng.unit() * 1e-3;
+      const WrapResult warm = c.eval(o + d, i, &cold), fresh = c.eval(o + d, i);
+      if (warm.status != fresh.status || (warm.entry - fresh.entry).norm() > 1e-2) continue;  // another branch
+      // Both converged; they may integrate with different step counts (kGeodesicTolerance).
+      ASSERT_NEAR(warm.length, fresh.length, kGeodesicTolerance) << n;
+      ASSERT_LT((warm.entry - fresh.entry).norm(), 1e-7) << n;
+    }
+}
+
+TEST(WrapSmoothProperties, EndpointsInsideNeverProduceNaN) {
+  Rng rng;
+  for (int n = 0; n < test::kRandomCases / 10; ++n) {
+    const Vec3 radii(rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5));
+    const Vec3 inside = rng.unit().cwiseProduct(radii) * rng.uniform(0.0, 0.99), out = rng.in_box(3.0);
+    const double a = rng.uniform(-3.2, 3.2);
+    const Vec3 in_tube = Vec3(std::cos(a), std::sin(a), 0) * 1.0 + rng.unit() * rng.uniform(0.0, 0.29);
+    for (const auto& [w, from, to] :
+         {std::tuple{wrap_ellipsoid(inside, out, radii, Vec3::Zero()), inside, out},
+          std::tuple{wrap_ellipsoid(out, inside, radii, rng.unit()), out, inside},
+          std::tuple{wrap_torus(in_tube, out, 1.0, 0.3, Vec3::Zero()), in_tube, out},
+          std::tuple{wrap_torus(out, in_tube, 1.0, 0.3, Vec3(1, 0, 0)), out, in_tube}}) {
+      ASSERT_EQ(w.status, WrapStatus::endpoint_inside);
+      ASSERT_NEAR(w.length, (to - from).norm(), 1e-14);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sinew
