@@ -350,7 +350,12 @@ Census census(const Model& model, int postures) {
 // (the figures in docs/opensim.md are from 10 000).
 TEST(OsimImport, RandomPosturesCensus) {
   const char* env = std::getenv("SINEW_OSIM_CENSUS_POSTURES");
-  const int postures = env ? std::max(1, std::atoi(env)) : 500;
+#ifdef __SANITIZE_ADDRESS__
+  constexpr int kDefaultPostures = 50;  // ASan+UBSan is ~10x slower
+#else
+  constexpr int kDefaultPostures = 500;
+#endif
+  const int postures = env ? std::max(1, std::atoi(env)) : kDefaultPostures;
   for (const char* name : kModels) {
     const std::string path = reference(name);
     REQUIRE_REFERENCE(path);
@@ -370,7 +375,9 @@ TEST(OsimImport, RandomPosturesCensus) {
                         : model_name == "das4/das4_v4.osim"         ? 0.0023
                         : model_name == "das3/das3_original.osim"   ? 2e-6
                                                                     : 0.0;
-    EXPECT_LE(c.not_converged, static_cast<long>(1.25 * rate * c.evaluations)) << name;
+    // (plus four standard deviations of a Poisson count, for the smaller sanitizer sample)
+    const double expected = rate * c.evaluations;
+    EXPECT_LE(c.not_converged, static_cast<long>(1.25 * expected + 4.0 * std::sqrt(expected))) << name;
   }
 }
 
