@@ -233,8 +233,8 @@ TEST_F(RunCli, CostChangesTheActivations) {
   }
   EXPECT_GT(lower, 0) << "--cost min_max changed nothing";
   EXPECT_NE(read(max).find("cost=min_max"), std::string::npos);
-  EXPECT_EQ(cli(args + max + " --cost sum_power --exponent 2").status, 0);
-  EXPECT_NE(read(max).find("cost=sum_power exponent 2"), std::string::npos);
+  EXPECT_EQ(cli(args + max + " --cost sum_power --exponent 3").status, 0);
+  EXPECT_NE(read(max).find("cost=sum_power exponent 3"), std::string::npos);
 }
 
 TEST_F(RunCli, BadCostIsRefusedBeforeAnythingIsWritten) {
