@@ -38,7 +38,7 @@ void print_contents(const Model& model) {
     std::printf("  %-24s %8.1f  %zu line%s\n", m.name.c_str(), m.pcsa * m.max_stress, m.lines.size(), m.lines.size() == 1 ? "" : "s");
   std::printf("\nwrap obstacles (%zu):\n", model.obstacles.size());
   for (const Obstacle& o : model.obstacles)
-    std::printf("  %-24s %-9s on %s\n", o.name.c_str(), o.shape == ObstacleShape::sphere ? "sphere" : "cylinder",
+    std::printf("  %-24s %-9s on %s\n", o.name.c_str(), to_string(o.shape),
                 model.bodies[o.body].name.c_str());
   if (!model.import_notes.empty()) {
     std::printf("\nnot modelled or approximated (%zu):\n", model.import_notes.size());

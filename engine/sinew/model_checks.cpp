@@ -1,6 +1,9 @@
 #include "sinew/model_checks.hpp"
 
+#include <cmath>
 #include <cstdio>
+
+#include "sinew/wrapping/wrap_lines.hpp"
 
 namespace sinew {
 
@@ -14,12 +17,22 @@ struct FixedPoint {
 // surface is outside, as the wrapping kernels take it).
 bool inside(const Obstacle& obstacle, const Transform& world_T_obstacle, const Vec3& p, double& depth) {
   const Vec3 local = world_T_obstacle.inverse() * p;
-  if (obstacle.shape == ObstacleShape::sphere) {
-    depth = obstacle.radius - local.norm();
-    return depth > kCoincidentPoints;
+  switch (obstacle.shape) {
+    case ObstacleShape::sphere: depth = obstacle.radius - local.norm(); return depth > kCoincidentPoints;
+    case ObstacleShape::cylinder:
+      depth = obstacle.radius - local.head<2>().norm();
+      return depth > kCoincidentPoints && std::abs(local.z()) < 0.5 * obstacle.length;
+    case ObstacleShape::ellipsoid:
+      // (1 - scaled radius) times the smallest semi-axis: no more than the true depth.
+      depth = (1.0 - local.cwiseQuotient(obstacle.radii).norm()) * obstacle.radii.minCoeff();
+      return depth > kCoincidentPoints;
+    case ObstacleShape::torus: {
+      const double from_ring = local.head<2>().norm() - obstacle.ring_radius;
+      depth = obstacle.radius - std::sqrt(from_ring * from_ring + local.z() * local.z());
+      return depth > kCoincidentPoints;
+    }
   }
-  depth = obstacle.radius - local.head<2>().norm();
-  return depth > kCoincidentPoints && std::abs(local.z()) < 0.5 * obstacle.length;
+  return false;
 }
 
 std::string millimetres(double metres) {
@@ -33,12 +46,13 @@ std::vector<ModelFinding> check_model_geometry(const Model& model, const Data& d
   std::vector<ModelFinding> findings;
   for (const ActionLine& line : model.lines) {
     const std::string prefix = "lines." + line.name;
-    std::vector<FixedPoint> fixed{{prefix + ".origin", data.world_T_body[line.origin.body] * line.origin.position}};
+    // The points as the path has them at this posture: moving points where their functions put
+    // them, conditional points only where they are on the path.
+    std::vector<FixedPoint> fixed{{prefix + ".origin", path_point_world(model, data, line.origin)}};
     for (size_t k = 0; k < line.path.size(); ++k)
-      if (line.path[k].kind == PathElement::Kind::via)
-        fixed.push_back({prefix + ".path[" + std::to_string(k) + "].via",
-                         data.world_T_body[line.path[k].via.body] * line.path[k].via.position});
-    fixed.push_back({prefix + ".insertion", data.world_T_body[line.insertion.body] * line.insertion.position});
+      if (line.path[k].kind == PathElement::Kind::via && on_path(line.path[k].via, data))
+        fixed.push_back({prefix + ".path[" + std::to_string(k) + "].via", path_point_world(model, data, line.path[k].via)});
+    fixed.push_back({prefix + ".insertion", path_point_world(model, data, line.insertion)});
 
     for (size_t k = 1; k < fixed.size(); ++k) {
       const double gap = (fixed[k].world - fixed[k - 1].world).norm();

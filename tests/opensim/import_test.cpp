@@ -3,6 +3,7 @@
 // following) by finite differences. Skips where ../shared is absent.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,10 +14,12 @@
 #include "sinew/evaluate.hpp"
 #include "sinew/kinematics/forward_kinematics.hpp"
 #include "sinew/model/load_model.hpp"
+#include "sinew/model_checks.hpp"
 #include "sinew/model/osim_document.hpp"
 #include "sinew/model/osim_import.hpp"
 #include "sinew/muscles/moment_arms.hpp"
 #include "sinew/wrapping/wrap_lines.hpp"
+#include "support/run_cli.hpp"
 
 namespace sinew {
 namespace {
@@ -66,6 +69,43 @@ TEST(OsimImport, EveryReferenceModelLoadsWithTheFilesCounts) {
     }
     // Every ignored component is listed.
     EXPECT_GE(model.import_notes.size(), doc.ignored.size());
+  }
+}
+
+// `check-model --list` names each wrap object's shape as the file gives it (WrapEllipsoid ->
+// ellipsoid, ...), read here from the document.
+TEST(OsimImport, CheckModelListsEachWrapObjectsShape) {
+  for (const char* name : kModels) {
+    const std::string path = reference(name);
+    REQUIRE_REFERENCE(path);
+    const OsimDocument doc = read_osim(path);
+    const test::CliRun r = test::run_cli("check-model " + path + " --list");
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const osim::WrapObject& w : doc.wrap_objects) {
+      if (!w.active) continue;  // an inactive one is ignored, with a note
+      std::string shape = w.type.substr(4);  // WrapEllipsoid -> ellipsoid
+      for (char& ch : shape) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+      const std::size_t at = r.output.find("\n  " + w.name + " ", r.output.find("wrap obstacles ("));
+      ASSERT_NE(at, std::string::npos) << w.name << " is not listed in " << name;
+      const std::string row = r.output.substr(at + 1, r.output.find('\n', at + 1) - at - 1);
+      EXPECT_NE(row.find(" " + shape + " "), std::string::npos) << row;
+    }
+  }
+}
+
+// check-model's geometry checks take the path as it is at the default posture: moving points
+// where their functions put them, conditional points only when on the path. MoBL-ARMS's
+// latissimus and teres major have moving points whose fixed `position` is zero, which read as
+// coincident points before. No reference model has an error.
+TEST(OsimImport, GeometryChecksFindNoErrorsInTheReferenceModels) {
+  for (const char* name : kModels) {
+    const std::string path = reference(name);
+    REQUIRE_REFERENCE(path);
+    const Model model = load_model(path);
+    Data data = make_data(model);
+    evaluate(model, data);
+    for (const ModelFinding& f : check_model_geometry(model, data))
+      EXPECT_NE(f.severity, FindingSeverity::error) << name << ": " << f.field << ": " << f.message;
   }
 }
 

@@ -66,13 +66,6 @@ LineContact path_contact(ContactKind kind, const Model& model, const Data& data,
   return c;
 }
 
-// A conditional path point is on the path only inside its coordinate range.
-bool on_path(const PathPoint& p, const Data& data) {
-  if (p.active_coordinate < 0) return true;
-  const double q = data.q[p.active_coordinate];
-  return q >= p.active_lower && q <= p.active_upper;
-}
-
 // Solves the obstacles in [first, last) between two fixed points and appends their contacts.
 void solve_stretch(const Model& model, LineState& st, int first, int last, const Vec3& a, const Vec3& b) {
   if (first == last) return;
@@ -105,6 +98,16 @@ void solve_stretch(const Model& model, LineState& st, int first, int last, const
 }
 
 }  // namespace
+
+Vec3 path_point_world(const Model& model, const Data& data, const PathPoint& p) {
+  return path_contact(ContactKind::via, model, data, p).point;
+}
+
+bool on_path(const PathPoint& p, const Data& data) {
+  if (p.active_coordinate < 0) return true;
+  const double q = data.q[p.active_coordinate];
+  return q >= p.active_lower && q <= p.active_upper;
+}
 
 void wrap_lines(const Model& model, Data& data) {
   for (std::size_t l = 0; l < model.lines.size(); ++l) {

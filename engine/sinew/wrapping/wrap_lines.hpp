@@ -12,6 +12,14 @@ namespace sinew {
 // data.world_T_obstacle[i] = data.world_T_body[body] * Model::obstacles[i].body_T_obstacle.
 void place_obstacles(const Model& model, Data& data);
 
+// Where path point `p` is at this posture, world: on its body, or for a moving point (OpenSim's
+// MovingPathPoint) where its functions of data.q put it.
+Vec3 path_point_world(const Model& model, const Data& data, const PathPoint& p);
+
+// Whether `p` is on the path at this posture: a conditional point (OpenSim's
+// ConditionalPathPoint) only inside its coordinate range, any other always.
+bool on_path(const PathPoint& p, const Data& data);
+
 // Fills data.lines from data.world_T_body and data.world_T_obstacle. Allocates nothing.
 void wrap_lines(const Model& model, Data& data);
 
