@@ -10,6 +10,7 @@
 #include "sinew/kinematics/couplings.hpp"
 #include "sinew/kinematics/forward_kinematics.hpp"
 #include "sinew/model/data.hpp"
+#include "sinew/wrapping/wrap_lines.hpp"
 #include "sinew/wrapping/wrap_path.hpp"
 
 namespace sinew {
@@ -377,8 +378,8 @@ class Importer {
         const Obstacle& ob = m_.obstacles[p.obstacle];
         const Transform obstacle_T_world = (data.world_T_body[ob.body] * ob.body_T_obstacle).inverse();
         for (int k = p.first_segment; k <= p.last_segment; ++k) {
-          const Vec3 a = obstacle_T_world * point_world(points_[p.line][k], data);
-          const Vec3 b = obstacle_T_world * point_world(points_[p.line][k + 1], data);
+          const Vec3 a = obstacle_T_world * path_point_world(m_, data, points_[p.line][k]);
+          const Vec3 b = obstacle_T_world * path_point_world(m_, data, points_[p.line][k + 1]);
           hits[i][k - p.first_segment] += segment_enters(ob, a, b);
         }
       }
@@ -388,14 +389,6 @@ class Importer {
       const PendingWrap& p = pending_[i];
       segment_wraps_[p.line][p.first_segment + best].push_back({p.order, p.obstacle});
     }
-  }
-
-  Vec3 point_world(const PathPoint& p, const Data& data) const {
-    if (p.moving_coordinate < 0) return data.world_T_body[p.body] * p.position;
-    Vec3 local = p.position;
-    for (int k = 0; k < 3; ++k)
-      if (p.moving_function[k] >= 0) local[k] = evaluate(m_.functions[p.moving_function[k]], data.q[p.moving_coordinate]);
-    return data.world_T_body[p.body] * (p.body_T_frame * local);
   }
 
   static bool inside(const Obstacle& ob, const Vec3& x) {
