@@ -391,6 +391,46 @@ TEST(MomentArms, AnatomicalSigns) {
     EXPECT_GT(constrained(scz, model.line_index(elevator)), 0.0) << elevator << " elevates the girdle";
 }
 
+// One step of a walk along a user coordinate (AC held, as the exact moment arms hold it):
+// lengths and moment arms about it before and after, and each line's state before.
+struct CoordinateStep {
+  int coordinate;
+  double dq;  // rad
+  const Eigen::VectorXd &l0, &r0, &l1, &r1;
+  const std::vector<LineState>& before;
+  bool in_trunk0, in_trunk1;  // the humerus inside the thorax before, after
+};
+
+// From the posture in `data`, walks each user coordinate by `steps` steps of `step_deg`
+// (towards the farther limit) and calls on_step(const CoordinateStep&) after each.
+template <class OnStep>
+void walk_user_coordinates(const Model& model, Data& data, int steps, double step_deg, OnStep&& on_step) {
+  const Eigen::VectorXd start = data.q;
+  for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
+    const Coordinate& co = model.coordinates[c];
+    if (co.driver != CoordinateDriver::user) continue;
+    data.q = start;
+    const double dq = (data.q[c] + steps * step_deg * kDeg <= co.upper ? 1.0 : -1.0) * step_deg * kDeg;
+    Eigen::VectorXd l0 = lengths_at(model, data);
+    compute_moment_arms(model, data);
+    Eigen::VectorXd r0 = data.moment_arms.row(c).transpose();
+    std::vector<LineState> before = data.lines;
+    bool in_trunk0 = !humerus_clear_of_thorax(model, data);
+    for (int step = 0; step < steps; ++step) {
+      data.q[c] += dq;
+      const Eigen::VectorXd l1 = lengths_at(model, data);
+      compute_moment_arms(model, data);
+      const Eigen::VectorXd r1 = data.moment_arms.row(c).transpose();
+      const bool in_trunk1 = !humerus_clear_of_thorax(model, data);
+      on_step(CoordinateStep{c, dq, l0, r0, l1, r1, before, in_trunk0, in_trunk1});
+      l0 = l1;
+      r0 = r1;
+      before = data.lines;
+      in_trunk0 = in_trunk1;
+    }
+  }
+}
+
 TEST(MomentArms, LengthsHaveNoJumps) {
   // Along small steps of each user coordinate (AC held, as the exact moment arms hold it) a
   // path's length must change by the integral of -r: the trapezoid rule is good to
@@ -414,35 +454,17 @@ TEST(MomentArms, LengthsHaveNoJumps) {
   int checked = 0;
   for (int k = 0; k < kPostures / 10; ++k) {
     if (!random_posture(model, data, rng)) continue;
-    const Eigen::VectorXd start = data.q;
-    for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
-      const Coordinate& co = model.coordinates[c];
-      if (co.driver != CoordinateDriver::user) continue;
-      data.q = start;
-      const double dir = data.q[c] + kSteps * kStepDeg * kDeg <= co.upper ? 1.0 : -1.0;
-      Eigen::VectorXd l0 = lengths_at(model, data);
-      compute_moment_arms(model, data);
-      Eigen::VectorXd r0 = data.moment_arms.row(c).transpose();
-      bool in_trunk0 = !humerus_clear_of_thorax(model, data);
-      for (int step = 0; step < kSteps; ++step) {
-        data.q[c] += dir * kStepDeg * kDeg;
-        const Eigen::VectorXd l1 = lengths_at(model, data);
-        compute_moment_arms(model, data);
-        const Eigen::VectorXd r1 = data.moment_arms.row(c).transpose();
-        const bool in_trunk1 = !humerus_clear_of_thorax(model, data);
-        for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
-          if (data.lines[l].status == LineStatus::beyond_ends) continue;
-          if (over_thorax[l] && (in_trunk0 || in_trunk1)) continue;
-          const double predicted = -0.5 * (r0[l] + r1[l]) * dir * kStepDeg * kDeg;
-          EXPECT_LT(std::abs(l1[l] - l0[l] - predicted), kJump)
-              << model.lines[l].name << " jumps by " << (l1[l] - l0[l]) * 1e3 << " mm in " << kStepDeg << " deg of " << co.name;
-          ++checked;
-        }
-        l0 = l1;
-        r0 = r1;
-        in_trunk0 = in_trunk1;
+    walk_user_coordinates(model, data, kSteps, kStepDeg, [&](const CoordinateStep& st) {
+      for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
+        if (data.lines[l].status == LineStatus::beyond_ends) continue;
+        if (over_thorax[l] && (st.in_trunk0 || st.in_trunk1)) continue;
+        const double predicted = -0.5 * (st.r0[l] + st.r1[l]) * st.dq;
+        EXPECT_LT(std::abs(st.l1[l] - st.l0[l] - predicted), kJump)
+            << model.lines[l].name << " jumps by " << (st.l1[l] - st.l0[l]) * 1e3 << " mm in " << kStepDeg << " deg of "
+            << model.coordinates[st.coordinate].name;
+        ++checked;
       }
-    }
+    });
   }
   EXPECT_GT(checked, 1000);
 }
@@ -492,46 +514,26 @@ TEST(MomentArms, JumpCensusOverTheWholeRange) {
   for (int k = 0; sampled < kCensusPostures && k < 4 * kCensusPostures; ++k) {
     if (!random_posture(model, data, rng)) continue;
     ++sampled;
-    const Eigen::VectorXd start = data.q;
-    for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
-      const Coordinate& co = model.coordinates[c];
-      if (co.driver != CoordinateDriver::user) continue;
-      data.q = start;
-      const double dir = data.q[c] + kSteps * kStepDeg * kDeg <= co.upper ? 1.0 : -1.0;
-      Eigen::VectorXd l0 = lengths_at(model, data);
-      compute_moment_arms(model, data);
-      Eigen::VectorXd r0 = data.moment_arms.row(c).transpose();
-      std::vector<LineState> s0 = data.lines;
-      bool in_trunk0 = !humerus_clear_of_thorax(model, data);
-      for (int step = 0; step < kSteps; ++step) {
-        data.q[c] += dir * kStepDeg * kDeg;
-        const Eigen::VectorXd l1 = lengths_at(model, data);
-        compute_moment_arms(model, data);
-        const Eigen::VectorXd r1 = data.moment_arms.row(c).transpose();
-        const bool in_trunk1 = !humerus_clear_of_thorax(model, data);
-        ++steps;
-        for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
-          const double predicted = -0.5 * (r0[l] + r1[l]) * dir * kStepDeg * kDeg;
-          const double off = l1[l] - l0[l] - predicted;
-          if (std::abs(off) < kJump) continue;
-          const JumpCause cause = in_trunk0 || in_trunk1 ? JumpCause::humerus_in_trunk : jump_cause(s0[l], data.lines[l]);
-          ++jumps[static_cast<int>(cause)];
-          ++by_line[l][static_cast<int>(cause)];
-          if (examples[static_cast<int>(cause)].empty()) {
-            std::string at;
-            for (int j = 0; j < static_cast<int>(model.coordinates.size()); ++j)
-              if (model.coordinates[j].driver == CoordinateDriver::user)
-                at += " " + model.coordinates[j].name + "=" + std::to_string(data.q[j] / kDeg);
-            examples[static_cast<int>(cause)] = model.lines[l].name + " by " + std::to_string(off * 1e3) + " mm stepping " +
-                                                co.name + " to" + at;
-          }
+    walk_user_coordinates(model, data, kSteps, kStepDeg, [&](const CoordinateStep& st) {
+      ++steps;
+      for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
+        const double predicted = -0.5 * (st.r0[l] + st.r1[l]) * st.dq;
+        const double off = st.l1[l] - st.l0[l] - predicted;
+        if (std::abs(off) < kJump) continue;
+        const JumpCause cause =
+            st.in_trunk0 || st.in_trunk1 ? JumpCause::humerus_in_trunk : jump_cause(st.before[l], data.lines[l]);
+        ++jumps[static_cast<int>(cause)];
+        ++by_line[l][static_cast<int>(cause)];
+        if (examples[static_cast<int>(cause)].empty()) {
+          std::string at;
+          for (int j = 0; j < static_cast<int>(model.coordinates.size()); ++j)
+            if (model.coordinates[j].driver == CoordinateDriver::user)
+              at += " " + model.coordinates[j].name + "=" + std::to_string(data.q[j] / kDeg);
+          examples[static_cast<int>(cause)] = model.lines[l].name + " by " + std::to_string(off * 1e3) + " mm stepping " +
+                                              model.coordinates[st.coordinate].name + " to" + at;
         }
-        l0 = l1;
-        r0 = r1;
-        s0 = data.lines;
-        in_trunk0 = in_trunk1;
       }
-    }
+    });
   }
   std::printf("jump census: %ld coordinate steps x %zu lines at %d postures\n", steps, model.lines.size(), sampled);
   for (int j = 0; j < static_cast<int>(JumpCause::count); ++j)
