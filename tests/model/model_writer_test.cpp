@@ -20,6 +20,13 @@
 namespace sinew {
 namespace {
 
+// Random postures compared after the round trip; a tenth under the sanitizers (~10x slower).
+#ifdef __SANITIZE_ADDRESS__
+constexpr int kPostures = 100;
+#else
+constexpr int kPostures = 1000;
+#endif
+
 using test::differences;
 
 std::string reference(const std::string& relative) { return std::string(SINEW_SHARED_DIR) + "/reference/" + relative; }
@@ -76,10 +83,10 @@ TEST(ModelWriter, DefaultModelReadsBackEqual) {
   EXPECT_EQ(differences(original, again), "");
   // Written and read once more, still the same: nothing drifts on further rounds.
   EXPECT_EQ(differences(original, load_model_text(model_yaml(again), "again.yaml")), "");
-  const Agreement agreement = compare_evaluations(original, again, 1000);
+  const Agreement agreement = compare_evaluations(original, again, kPostures);
   EXPECT_LE(agreement.largest_relative, 1e-12);
-  std::printf("default model: %ld values at 1000 postures, %ld not bit-identical, largest relative difference %.3g\n",
-              agreement.values, agreement.not_identical, agreement.largest_relative);
+  std::printf("default model: %ld values at %d postures, %ld not bit-identical, largest relative difference %.3g\n",
+              agreement.values, kPostures, agreement.not_identical, agreement.largest_relative);
 }
 
 // Names and notes are any text: each is written plain only when YAML reads it back as the same
@@ -120,12 +127,12 @@ TEST(ModelWriter, ReferenceModelsReadBackEqualAndEvaluateTheSame) {
     }
     EXPECT_EQ(differences(original, again), "");
     const auto start = std::chrono::steady_clock::now();
-    const Agreement agreement = compare_evaluations(original, again, 1000);
+    const Agreement agreement = compare_evaluations(original, again, kPostures);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_LE(agreement.largest_relative, 1e-12);
-    std::printf("%s: %zu bytes of YAML; %ld values at 1000 postures, %ld not bit-identical, largest relative "
+    std::printf("%s: %zu bytes of YAML; %ld values at %d postures, %ld not bit-identical, largest relative "
                 "difference %.3g (%.1f s)\n",
-                name, text.size(), agreement.values, agreement.not_identical, agreement.largest_relative, seconds);
+                name, text.size(), agreement.values, kPostures, agreement.not_identical, agreement.largest_relative, seconds);
   }
 }
 

@@ -18,6 +18,12 @@ namespace sinew {
 namespace {
 
 constexpr int axes = 7, muscles = 35;
+// Random problems per exponent; a fifth under the sanitizers, which run some 10x slower.
+#ifdef __SANITIZE_ADDRESS__
+constexpr int kProblemsPerExponent = 8;
+#else
+constexpr int kProblemsPerExponent = 40;
+#endif
 constexpr double kkt_tolerance = 1e-9;
 constexpr double ipopt_tolerance = 1e-6;
 
@@ -173,7 +179,7 @@ TEST(Exponents, ConvergeAndAgreeWithIpopt) {
     Worst worst;
     for (double p : exponents) {
       std::mt19937 rng(static_cast<unsigned>(100 * p));
-      for (int k = 0; k < 40; ++k) {
+      for (int k = 0; k < kProblemsPerExponent; ++k) {
         const Instance x = instance(rng, p, k);
         // IPOPT stalls near a = 0 for p close to 1.
         check(solver, x, p, k < 6 && p >= 1.5, worst);
@@ -241,7 +247,7 @@ TEST(Exponents, StressCostConverges) {
   ActivationSolver solver(axes, muscles);
   Worst worst;
   for (double n : exponents) {
-    for (int k = 0; k < 20; ++k) {
+    for (int k = 0; k < kProblemsPerExponent / 2; ++k) {
       Instance x = instance(rng, n, k);
       ActivationProblem& p = x.problem;
       p.cost = Cost::stress;
