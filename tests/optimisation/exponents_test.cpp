@@ -187,7 +187,7 @@ TEST(Exponents, ConvergeAndAgreeWithIpopt) {
       }
     }
     worst.print(barrier_only ? "barrier method alone" : "default route");
-    EXPECT_EQ(worst.instances, 40 * static_cast<int>(std::size(exponents)));
+    EXPECT_EQ(worst.instances, kProblemsPerExponent * static_cast<int>(std::size(exponents)));
   }
 }
 
