@@ -10,20 +10,12 @@
 #include <numbers>
 
 #include "sinew/wrapping/surface_geodesic.hpp"
+#include "sinew/wrapping/straight_wrap.hpp"
 #include "sinew/wrapping/wrap_kernels.hpp"
 
 namespace sinew {
 
 namespace {
-
-WrapResult straight(const Vec3& o, const Vec3& i, WrapStatus status) {
-  WrapResult w;
-  w.status = status;
-  w.entry = o;
-  w.exit = i;
-  w.length = (i - o).norm();
-  return w;
-}
 
 // A planar path: the section of the ellipsoid by a plane through O and I, which in y is a
 // circle of `radius` about `centre` in the plane spanned by the line's direction `along`
@@ -86,11 +78,11 @@ constexpr int kMaxCandidates = 4;
 
 WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const Vec3& side, const WrapResult* warm) {
   const SmoothSurface surface = SmoothSurface::ellipsoid(radii);
-  if (surface.level(o) <= 0.0 || surface.level(i) <= 0.0) return straight(o, i, WrapStatus::endpoint_inside);
+  if (surface.level(o) <= 0.0 || surface.level(i) <= 0.0) return straight_wrap(o, i, WrapStatus::endpoint_inside);
   const Vec3 oy = o.cwiseQuotient(radii), iy = i.cwiseQuotient(radii);
   const Vec3 d = iy - oy;
   const double dd = d.squaredNorm();
-  if (!(dd > 0.0)) return straight(o, i, WrapStatus::straight);
+  if (!(dd > 0.0)) return straight_wrap(o, i, WrapStatus::straight);
   const Vec3 along = d / std::sqrt(dd);
   // Closest point of the segment to the centre in y: the segment enters iff it is inside.
   const double t = std::clamp(-oy.dot(d) / dd, 0.0, 1.0);
@@ -114,7 +106,7 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
   // Only a segment entering the ellipsoid wraps, side or none (OpenSim's WrapEllipsoid returns
   // noWrap unless the segment meets it, WrapEllipsoid::wrapLine); the side then chooses the
   // way round, so a segment entering on the other side goes round the permitted one.
-  if (!enters) return straight(o, i, WrapStatus::straight);
+  if (!enters) return straight_wrap(o, i, WrapStatus::straight);
   const bool wrong_side = has_side && toward.dot(side_y) < 0.0;
   // A path passes on the s side when the middle of its surface part lies on the s side of
   // the straight line (in y, across the line: s's component square to it). The same test as
@@ -194,7 +186,7 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
     best = fallback;
     found = true;
   }
-  if (!found) return straight(o, i, WrapStatus::not_converged);
+  if (!found) return straight_wrap(o, i, WrapStatus::not_converged);
   best.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
   return best;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sinew/wrapping/straight_wrap.hpp"
+
 namespace sinew {
 
 namespace {
@@ -12,15 +14,6 @@ namespace {
 // kernel inputs are obstacle-frame coordinates bounded by the model limits (±10 m,
 // input_limits.hpp), far from where a² could overflow or underflow to lose b.
 double norm2(double a, double b) { return std::sqrt(a * a + b * b); }
-
-WrapResult straight_result(const Vec3& o, const Vec3& i, WrapStatus status) {
-  WrapResult w;
-  w.status = status;
-  w.entry = o;
-  w.exit = i;
-  w.length = (i - o).norm();
-  return w;
-}
 
 // A fixed plane for O, I and the centre in a line: the one containing the obstacle's z axis
 // (normal Ô × ẑ), or, when O lies on the z axis, the one containing the x axis.
@@ -56,7 +49,7 @@ bool segment_enters_cylinder(const Vec3& o, const Vec3& i, double r, double half
 
 WrapResult wrap_sphere(const Vec3& o, const Vec3& i, double r) {
   const double no = o.norm(), ni = i.norm();
-  if (no <= r || ni <= r) return straight_result(o, i, WrapStatus::endpoint_inside);
+  if (no <= r || ni <= r) return straight_wrap(o, i, WrapStatus::endpoint_inside);
   const Vec3 c = o.cross(i);
   const double s = c.norm();
   const double theta = std::atan2(s, o.dot(i));  // angle O–centre–I (atan2, not seed 5.8's asin)
@@ -66,7 +59,7 @@ WrapResult wrap_sphere(const Vec3& o, const Vec3& i, double r) {
   const double phi = theta - std::atan2(lo, r) - std::atan2(li, r);
   // phi > 0 exactly when the segment O–I meets the sphere: the tangents from O and I
   // bound what each can see of it.
-  if (phi <= 0.0) return straight_result(o, i, WrapStatus::straight);
+  if (phi <= 0.0) return straight_wrap(o, i, WrapStatus::straight);
 
   WrapResult w;
   const Vec3 eo = o / no, ei = i / ni;
@@ -91,11 +84,11 @@ WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, 
   const double ro = norm2(o.x(), o.y()), ri = norm2(i.x(), i.y());
   const bool o_inside = ro < r && std::abs(o.z()) < half;
   const bool i_inside = ri < r && std::abs(i.z()) < half;
-  if (o_inside || i_inside) return straight_result(o, i, WrapStatus::endpoint_inside);
+  if (o_inside || i_inside) return straight_wrap(o, i, WrapStatus::endpoint_inside);
   const bool enters = segment_enters_cylinder(o, i, r, half);
   const WrapStatus no_wrap = enters ? WrapStatus::beyond_ends : WrapStatus::straight;
   // An end above or below a cap, within the radius: no tangent in the cross-section.
-  if (ro <= r || ri <= r) return straight_result(o, i, no_wrap);
+  if (ro <= r || ri <= r) return straight_wrap(o, i, no_wrap);
 
   const double cross = o.x() * i.y() - o.y() * i.x();
   const double dot = o.x() * i.x() + o.y() * i.y();
@@ -114,7 +107,7 @@ WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, 
     degenerate = true;  // through the axis: both ways are equally short; +z sense chosen
   }
   const bool wrong_side = sense != natural;
-  if (!enters && !wrong_side) return straight_result(o, i, no_wrap);
+  if (!enters && !wrong_side) return straight_wrap(o, i, no_wrap);
 
   double theta = sense * std::atan2(cross, dot);  // angle turned from O to I in `sense`
   if (theta < 0.0) theta += 2.0 * std::numbers::pi;
@@ -127,7 +120,7 @@ WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, 
   const double zi = o.z() + h * (lo + r * phi) / s_len;  // seed eqs. 5.18, 5.19
   // No wrap when the whole contact lies beyond one end (the seed wraps if either tangent
   // point is within the length; the helix between them is tested here).
-  if (std::max(zo, zi) <= -half || std::min(zo, zi) >= half) return straight_result(o, i, no_wrap);
+  if (std::max(zo, zi) <= -half || std::min(zo, zi) >= half) return straight_wrap(o, i, no_wrap);
 
   WrapResult w;
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;

@@ -8,20 +8,12 @@
 #include <numbers>
 
 #include "sinew/wrapping/surface_geodesic.hpp"
+#include "sinew/wrapping/straight_wrap.hpp"
 #include "sinew/wrapping/wrap_kernels.hpp"
 
 namespace sinew {
 
 namespace {
-
-WrapResult straight(const Vec3& o, const Vec3& i, WrapStatus status) {
-  WrapResult w;
-  w.status = status;
-  w.entry = o;
-  w.exit = i;
-  w.length = (i - o).norm();
-  return w;
-}
 
 // Does the segment o→i enter the solid torus by more than `depth` (m²: g < −depth, g = (ρ − R)² +
 // z² − r²)? Along x = o + t d the solid is where the quartic
@@ -156,11 +148,11 @@ bool two_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i, co
 
 WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, const Vec3& side, const WrapResult* warm) {
   const SmoothSurface surface = SmoothSurface::torus(ring, tube);
-  if (surface.level(o) <= 0.0 || surface.level(i) <= 0.0) return straight(o, i, WrapStatus::endpoint_inside);
+  if (surface.level(o) <= 0.0 || surface.level(i) <= 0.0) return straight_wrap(o, i, WrapStatus::endpoint_inside);
   const bool enters = segment_enters_torus(o, i, ring, tube);
   // Only a line from one side of the ring's plane to the other can pass through the hole;
   // otherwise the torus does not act (beyond_ends if the segment cuts the tube).
-  if ((o.z() >= 0.0) == (i.z() >= 0.0)) return straight(o, i, enters ? WrapStatus::beyond_ends : WrapStatus::straight);
+  if ((o.z() >= 0.0) == (i.z() >= 0.0)) return straight_wrap(o, i, enters ? WrapStatus::beyond_ends : WrapStatus::straight);
   const Vec3 cross = o + (o.z() / (o.z() - i.z())) * (i - o);  // where the line meets z = 0
   const double rho = axis_distance(cross);
   const bool has_side = side.x() != 0.0 || side.y() != 0.0;
@@ -174,11 +166,11 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     angle = has_side ? std::atan2(side.y(), side.x()) : 0.0;
     degenerate = !has_side;
   } else if (has_side && cross.x() * side.x() + cross.y() * side.y() < 0.0) {
-    return straight(o, i, enters ? WrapStatus::beyond_ends : WrapStatus::straight);
+    return straight_wrap(o, i, enters ? WrapStatus::beyond_ends : WrapStatus::straight);
   }
   // Straight when it passes through the hole clear of the tube; a line crossing the plane
   // beyond the ring is held through the hole (OpenSim's cylinder with its side to the axis).
-  if (!enters && rho < ring) return straight(o, i, WrapStatus::straight);
+  if (!enters && rho < ring) return straight_wrap(o, i, WrapStatus::straight);
 
   // Start: the circle wrap from `from` to `to` in the meridional plane at azimuth `at`
   // (coordinates u along the ring's radius, v = z), round the inner side of the tube (u < R),
@@ -254,7 +246,7 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     consider(entry, length);
   }
   if (!found) found = two_contacts(surface, o, i, meridional_wrap, nullptr, w);
-  if (!found) return straight(o, i, WrapStatus::not_converged);
+  if (!found) return straight_wrap(o, i, WrapStatus::not_converged);
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
   return w;
 }
