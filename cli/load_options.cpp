@@ -5,6 +5,7 @@
 #include "checked_options.hpp"
 #include "sinew/error.hpp"
 #include "sinew/input_limits.hpp"
+#include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/model/near_names.hpp"
 #include "sinew/optimisation/model_problem.hpp"
 #include "sinew/optimisation/problem_file.hpp"
@@ -20,12 +21,21 @@ void LoadOptions::add_to(CLI::App& command) {
   command.add_flag("--no-stability", no_stability,
                    "Leave out glenohumeral stability (the GH force kept inside the glenoid cone; on by "
                    "default when the model has a glenoid)");
+  seven_axes_option = command.add_flag(
+      "--seven-axes", seven_axes,
+      "The seed's problem: torques about SC.x, SC.z, GH.x, GH.y, GH.z, UH and UR only, with neither the AC "
+      "moments nor the thorax's contact on the scapula (default: the whole girdle in equilibrium)");
+  balance_sc_y_option = command.add_flag(
+      "--balance-sc-y", balance_sc_y,
+      "With the girdle in equilibrium: balance the clavicle's axial rotation (SC.y) as well, which the "
+      "default model's muscles manage in about a third of postures (by default SC carries it, as the ligaments do)");
   add_axes_to(command);
   add_cost_to(command);
 }
 
 void LoadOptions::add_axes_to(CLI::App& command) {
-  axes_option = command.add_option("--axes", axes, "Constrained joint axes (default SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR)");
+  axes_option = command.add_option("--axes", axes, "Constrained joint axes (default SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR; `pose` balances the whole girdle "
+                               "instead unless --seven-axes)");
 }
 
 void LoadOptions::add_cost_to(CLI::App& command) {
@@ -54,6 +64,20 @@ void LoadOptions::require_hand(const Model& model, const std::string& option) {
 
 std::vector<int> LoadOptions::constrained_axes(const Model& model) const {
   return given(axes_option) ? parse_axes(model, axes) : default_constrained_axes(model);
+}
+
+bool LoadOptions::girdle_equilibrium(const Model& model) const {
+  if (given(seven_axes_option) && given(axes_option))
+    throw InputError("", 0, "--seven-axes", "names the seed's axes, and --axes names others: give one of them");
+  if (given(seven_axes_option) && !has_girdle_equilibrium(model))
+    throw InputError("", 0, "--seven-axes", "the model " + model.source_file +
+                     " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
+  const bool balanced = has_girdle_equilibrium(model) && !seven_axes && !given(axes_option);
+  if (given(balance_sc_y_option) && !balanced)
+    throw InputError("", 0, "--balance-sc-y", "balances SC.y within the girdle's equilibrium, which " +
+                     std::string(given(seven_axes_option) ? "--seven-axes" : given(axes_option) ? "--axes" : "this model") +
+                     " leaves out");
+  return balanced;
 }
 
 void LoadOptions::set_cost(ActivationProblem& problem) const {

@@ -20,6 +20,10 @@ struct LoadOptions {
   std::string hand_load, hand_moment;  // "fx,fy,fz"
   bool no_weights = false;
   bool no_stability = false;         // --no-stability: the plain torque problem
+  bool seven_axes = false;           // --seven-axes: the seed's torque balance, no girdle equilibrium
+  const CLI::Option* seven_axes_option = nullptr;
+  bool balance_sc_y = false;         // --balance-sc-y: the clavicle's axial rotation balanced too
+  const CLI::Option* balance_sc_y_option = nullptr;
   std::string axes;                  // "SC.x,SC.z,..." (default: the seed's)
   std::string cost = "sum_squares";
   double exponent = 0.0;             // p of sum_power, n of stress, when --exponent is given
@@ -37,6 +41,10 @@ struct LoadOptions {
   // model without muscle lines.
   void require_loads_for_criterion(const Model& model, bool loads_given, const std::string& loads_option) const;
   std::vector<int> constrained_axes(const Model& model) const;
+  // Whether the girdle is balanced whole with the thorax contact (loads/girdle_equilibrium.hpp):
+  // on a model with the scapulothoracic contact, unless --seven-axes or --axes. Refuses
+  // --seven-axes where it changes nothing or contradicts --axes.
+  bool girdle_equilibrium(const Model& model) const;
   // Refuses a hand load (`option` names it) on a model without a hand, where it would act nowhere.
   static void require_hand(const Model& model, const std::string& option);
   void set_cost(ActivationProblem& problem) const;

@@ -77,9 +77,15 @@ void lines_json(JsonWriter& json, const Model& model, const Data& data) {
   json.end_array();
 }
 
+double nearest_torque(const ActivationReport& r, size_t k) {
+  const auto i = static_cast<Eigen::Index>(k);
+  return r.solution->nearest_torques[i] + (r.offsets.size() ? r.offsets[i] : 0.0);
+}
+
 std::string activations_table(const Model& model, const ActivationReport& r) {
   const ActivationSolution& s = *r.solution;
   std::string out = format("\nStatic optimisation (%s): %s\n", to_string(r.cost), to_string(s.status));
+  if (!r.girdle.empty()) out += "  " + r.girdle + "\n";
   if (!r.stability.empty()) out += "  " + r.stability + "\n";
   out += format("  %-8s %10s %10s %10s %22s\n", "axis", "asked", "achieved", "residual", "feasible range (N·m)");
   for (size_t k = 0; k < r.axes.size(); ++k) {
@@ -89,7 +95,7 @@ std::string activations_table(const Model& model, const ActivationReport& r) {
       const AxisRange& a = (*r.ranges)[k];
       range = a.status == RangeStatus::ok ? format("[%8.2f, %8.2f]", a.min, a.max) : to_string(a.status);
     }
-    const double shown = s.status == SolveStatus::infeasible ? s.nearest_torques[k] : achieved;
+    const double shown = s.status == SolveStatus::infeasible ? nearest_torque(r, k) : achieved;
     out += format("  %-8s %10.3f %10.3f %10.2e %22s\n", model.coordinates[r.axes[k]].name.c_str(), r.requested[k], shown,
                   shown - r.requested[k], range.c_str());
   }
@@ -121,6 +127,7 @@ void activations_json(JsonWriter& json, const Model& model, const ActivationRepo
       .key("status").value(to_string(s.status));
   if (s.status == SolveStatus::not_converged) json.key("reason").value(s.reason);
   if (!r.stability.empty()) json.key("stability").value(r.stability);
+  if (!r.girdle.empty()) json.key("girdle").value(r.girdle);
   if (s.status == SolveStatus::infeasible && s.inequalities_unmet) json.key("cause").value(r.infeasible_cause);
   json.key("objective").value(s.objective)
       .key("iterations").value(s.iterations);
@@ -128,7 +135,7 @@ void activations_json(JsonWriter& json, const Model& model, const ActivationRepo
   for (size_t k = 0; k < r.axes.size(); ++k) {
     json.begin_object().key("name").value(model.coordinates[r.axes[k]].name)
         .key("requested").value(r.requested[k]);
-    if (s.status == SolveStatus::infeasible) json.key("nearest").value(s.nearest_torques[k]);
+    if (s.status == SolveStatus::infeasible) json.key("nearest").value(nearest_torque(r, k));
     else json.key("residual").value(s.torque_residual[k]);
     if (r.ranges) {
       const AxisRange& a = (*r.ranges)[k];

@@ -26,12 +26,15 @@ std::string rows(const Model& model, const JointReactions& r, bool proximal) {
   return out;
 }
 
+// The guide points in Model::scapulothoracic order.
+constexpr const char* kGuidePoints[2] = {"TS", "AI"};
+
 const char* verdict(const GlenoidLoad& g) {
   return g.inside ? "inside the glenoid" : g.compressive ? "compressive, outside the cone" : "not compressive: pulls the head out";
 }
 }  // namespace
 
-std::string reactions_table(const Model& model, const JointReactions& r) {
+std::string reactions_table(const Model& model, const JointReactions& r, const ThoraxContact* contact) {
   std::string out =
       "\nJoint reactions: force (N) and moment (N·m) of the parent body on the child at the joint centre\n"
       "  thorax frame (x right, y up, z back)\n";
@@ -46,10 +49,18 @@ std::string reactions_table(const Model& model, const JointReactions& r) {
                   model.joints[gl.joint].name.c_str(), g.force.norm(), g.angle * kDeg, g.superior_angle * kDeg,
                   g.anterior_angle * kDeg, gl.half_angle_y * kDeg, gl.half_angle_z * kDeg, verdict(g));
   }
+  if (contact) {
+    out += "\nThorax contact: the thorax's push on the scapula at the guide points (N, along the thorax normal)\n";
+    for (int k = 0; k < 2; ++k) {
+      const Vec3& p = contact->points[k];
+      out += format("  %-3s %9.2f N at (%.4f, %.4f, %.4f) m\n", kGuidePoints[k], contact->forces[k].norm(), p.x(),
+                    p.y(), p.z());
+    }
+  }
   return out;
 }
 
-void reactions_json(JsonWriter& json, const Model& model, const JointReactions& r) {
+void reactions_json(JsonWriter& json, const Model& model, const JointReactions& r, const ThoraxContact* contact) {
   json.key("joint_reactions").begin_array();
   for (size_t j = 0; j < model.joints.size(); ++j) {
     const JointReaction& x = r.joints[j];
@@ -70,6 +81,17 @@ void reactions_json(JsonWriter& json, const Model& model, const JointReactions& 
     }
     json.end_object();
   }
+  json.end_array();
+  if (!contact) return;
+  json.key("thorax_contact").begin_array();
+  for (int k = 0; k < 2; ++k)
+    json.begin_object()
+        .key("point").value(kGuidePoints[k])
+        .key("position").vector(contact->points[k])
+        .key("normal").vector(contact->normals[k])
+        .key("force").vector(contact->forces[k])
+        .key("magnitude").value(contact->forces[k].norm())
+        .end_object();
   json.end_array();
 }
 

@@ -8,8 +8,11 @@
 
 namespace sinew::cli {
 
-std::string reactions_table(const Model& model, const JointReactions& reactions);
-// Key `joint_reactions`: one object per joint (docs/joint_loads.md).
-void reactions_json(JsonWriter& json, const Model& model, const JointReactions& reactions);
+// `contact`: the thorax's push on the scapula when the girdle is in equilibrium, or null.
+std::string reactions_table(const Model& model, const JointReactions& reactions, const ThoraxContact* contact);
+// Key `joint_reactions`: one object per joint; `thorax_contact`: one per guide point, with a
+// contact (docs/joint_loads.md).
+void reactions_json(JsonWriter& json, const Model& model, const JointReactions& reactions,
+                    const ThoraxContact* contact);
 
 }  // namespace sinew::cli

@@ -107,7 +107,9 @@ TEST_F(RunCli, ReactionsAgreeWithPose) {
   ASSERT_EQ(r.status, 0) << r.output;
   const Table t = read_table(out);
   ASSERT_EQ(t.at(0, 0), 0.0);
-  const CliRun pose = cli("pose --json --set SC.z=6 --set SC.y=-33 --set SC.x=29 --set GH.z=30 --hand-load 0,-23.5,0");
+  // `run` solves the seed's seven axes, as `pose --seven-axes` does.
+  const CliRun pose =
+      cli("pose --json --seven-axes --set SC.z=6 --set SC.y=-33 --set SC.x=29 --set GH.z=30 --hand-load 0,-23.5,0");
   ASSERT_EQ(pose.status, 0) << pose.output;
   const std::string key = "\"joint\":\"GH\",\"force\":[";
   const auto at = pose.output.find(key);

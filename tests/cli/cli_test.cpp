@@ -98,8 +98,8 @@ TEST(Cli, PoseHandLoadAndBadLoads) {
 }
 
 TEST(Cli, PoseReportsJointReactionsWithTheSolve) {
-  // 2.4 kg in the hand, arm abducted 30°: docs/joint_loads.md quotes this case.
-  const CliRun r = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --json");
+  // 2.4 kg in the hand, arm abducted 30°, the seed's seven axes: docs/joint_loads.md quotes this case.
+  const CliRun r = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --seven-axes --json");
   ASSERT_EQ(r.status, 0) << r.output;
   const YAML::Node json = YAML::Load(r.output);  // JSON is YAML
   const YAML::Node reactions = json["joint_reactions"];
@@ -138,6 +138,48 @@ TEST(Cli, PoseReportsJointReactionsWithTheSolve) {
   EXPECT_EQ(run("pose --set GH.z=30").output.find("Joint reactions"), std::string::npos);
   EXPECT_EQ(run("pose --torque UH=500").output.find("Joint reactions"), std::string::npos);
   EXPECT_EQ(run("pose --torque UH=500 --json").output.find("joint_reactions"), std::string::npos);
+}
+
+TEST(Cli, PoseBalancesTheGirdleWithTheThoraxContact) {
+  // By default the girdle is in equilibrium: the thorax presses on the scapula at TS and AI,
+  // and SC (but about SC.y) and AC carry no moment (loads/girdle_equilibrium.hpp).
+  const CliRun r = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const YAML::Node json = YAML::Load(r.output);
+  const YAML::Node contact = json["thorax_contact"];
+  ASSERT_TRUE(contact.IsSequence()) << r.output;
+  ASSERT_EQ(contact.size(), 2u);
+  EXPECT_EQ(contact[0]["point"].as<std::string>(), "TS");
+  EXPECT_EQ(contact[1]["point"].as<std::string>(), "AI");
+  for (size_t k = 0; k < 2; ++k) {
+    EXPECT_GE(contact[k]["magnitude"].as<double>(), 0.0);
+    // The push is along the outward normal: compressive.
+    double along = 0.0;
+    for (int i = 0; i < 3; ++i) along += contact[k]["force"][i].as<double>() * contact[k]["normal"][i].as<double>();
+    EXPECT_NEAR(along, contact[k]["magnitude"].as<double>(), 1e-6);
+  }
+  const YAML::Node reactions = json["joint_reactions"];
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(reactions[1]["moment"][k].as<double>(), 0.0, 1e-6) << "AC";
+  // SC's moment is about SC.y alone: the clavicle's axial rotation, left to the joint.
+  EXPECT_GT(std::abs(reactions[0]["moment"][0].as<double>()) + std::abs(reactions[0]["moment"][1].as<double>()) +
+                std::abs(reactions[0]["moment"][2].as<double>()), 1.0);
+  const CliRun full = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --balance-sc-y --json");
+  ASSERT_EQ(full.status, 0) << full.output;
+  const YAML::Node sc = YAML::Load(full.output)["joint_reactions"][0];
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(sc["moment"][k].as<double>(), 0.0, 1e-6) << "SC with --balance-sc-y";
+  // The table says how the girdle was balanced, and names the contact.
+  const CliRun table = run("pose --set GH.z=30 --hand-load 0,-23.5,0");
+  EXPECT_NE(table.output.find("girdle in equilibrium"), std::string::npos) << table.output;
+  EXPECT_NE(table.output.find("Thorax contact"), std::string::npos) << table.output;
+  EXPECT_EQ(run("pose --set GH.z=30 --hand-load 0,-23.5,0 --seven-axes").output.find("Thorax contact"), std::string::npos);
+  // Conflicting or idle options are refused.
+  EXPECT_EQ(run("pose --torque UH=5 --seven-axes --axes UH").status, 1);
+  EXPECT_EQ(run("pose --torque UH=5 --seven-axes --balance-sc-y").status, 1);
+  // A load the scapula cannot take on the thorax is named as a lift-off.
+  const CliRun lift = run("pose --hand-load -3,-40,-1 --set SC.z=5 --set SC.y=-60 --set SC.x=4 --set GH.z=61 "
+                          "--set GH.y=74 --set GH.x=114 --set UH=23 --set UR=-52");
+  EXPECT_EQ(lift.status, 2) << lift.output;
+  EXPECT_NE(lift.output.find("the scapula would lift off the thorax"), std::string::npos) << lift.output;
 }
 
 }  // namespace

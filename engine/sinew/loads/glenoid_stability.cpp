@@ -61,11 +61,12 @@ double degrees_outside_rim(const GlenoidLoad& load) {
   return r * (1.0 - 1.0 / std::sqrt(load.ellipse)) * 180.0 / M_PI;
 }
 
-GlenoidStability make_glenoid_stability(const Model& model, int axes) {
+GlenoidStability make_glenoid_stability(const Model& model, int axes, int first_row) {
   assert(model.glenoid.enabled);
   const int sides = glenoid_polygon_sides, rows = sides + 1;
   const int lines = static_cast<int>(model.lines.size());
-  GlenoidStability s{Eigen::Matrix<double, Eigen::Dynamic, 3>(rows, 3),
+  GlenoidStability s{first_row,
+                     Eigen::Matrix<double, Eigen::Dynamic, 3>(rows, 3),
                      make_joint_reactions(model),
                      Eigen::VectorXd::Zero(lines),
                      Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, lines),
@@ -98,13 +99,13 @@ void fill_glenoid_stability(const Model& model, const Data& data, const HandLoad
       if (is_distal(model, joint, c.body)) pull += c.force;
     s.per_activation.col(l) = model.max_force(l) * (world_R_glenoid.transpose() * pull);
   }
-  if (problem.inequality_matrix.rows() != rows) {  // (sized once)
-    problem.inequality_matrix.resize(rows, lines);
-    problem.inequality_bounds.resize(rows);
+  if (problem.inequality_matrix.rows() < s.first_row + rows) {  // (grown once)
+    problem.inequality_matrix.conservativeResize(s.first_row + rows, lines);
+    problem.inequality_bounds.conservativeResize(s.first_row + rows);
   }
   // n · (f₀ + C a) >= 0  ⇔  -(nᵀ C) a <= n · f₀.
-  problem.inequality_matrix.noalias() = -s.normals * s.per_activation;
-  problem.inequality_bounds.noalias() = s.normals * s.loads_force;
+  problem.inequality_matrix.middleRows(s.first_row, rows).noalias() = -s.normals * s.per_activation;
+  problem.inequality_bounds.segment(s.first_row, rows).noalias() = s.normals * s.loads_force;
 }
 
 GlenoidLoad glenoid_load_at(const Model& model, const GlenoidStability& s, const Eigen::VectorXd& a) {
@@ -116,16 +117,16 @@ bool nearest_glenoid_force(const Model& model, GlenoidStability& s, const Activa
   // min t  s.t.  A a = τ,  G a - t + σ = g,  0 <= a <= 1,  t, σ in [0, room]: the least largest
   // violation (N) of a side of the polygon over the activations that meet the torques.
   const Eigen::MatrixXd& A = problem.torque_per_activation;
-  const Eigen::MatrixXd& G = problem.inequality_matrix;
-  const Eigen::Index m = A.rows(), n = A.cols(), k = G.rows();
-  const double room = slack_room * (G.cwiseAbs().rowwise().sum().maxCoeff() +
-                                    problem.inequality_bounds.cwiseAbs().maxCoeff() + 1.0);
+  const Eigen::Index m = A.rows(), n = A.cols(), k = s.normals.rows();
+  const auto G = problem.inequality_matrix.middleRows(s.first_row, k);
+  const auto g = problem.inequality_bounds.segment(s.first_row, k);
+  const double room = slack_room * (G.cwiseAbs().rowwise().sum().maxCoeff() + g.cwiseAbs().maxCoeff() + 1.0);
   s.nearest_e.setZero();
   s.nearest_e.topLeftCorner(m, n) = A;
   s.nearest_e.block(m, 0, k, n) = G;
   s.nearest_e.block(m, n, k, 1).setConstant(-1.0);
   s.nearest_e.block(m, n + 1, k, k).setIdentity();
-  s.nearest_b << problem.torques, problem.inequality_bounds;
+  s.nearest_b << problem.torques, g;
   s.nearest_c.setZero();
   s.nearest_c[n] = 1.0;
   s.nearest_lower.setZero();

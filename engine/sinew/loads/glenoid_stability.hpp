@@ -46,6 +46,7 @@ double polygon_angular_error(const Glenoid& glenoid, int sides);
 double degrees_outside_rim(const GlenoidLoad& load);
 
 struct GlenoidStability {
+  int first_row = 0;                                 // the rows' first row in G a <= g
   Eigen::Matrix<double, Eigen::Dynamic, 3> normals;  // [sides + 1 x 3] unit, glenoid frame; last: x
   JointReactions reactions;                          // workspace for f₀
   Eigen::VectorXd zero_tensions;                     // [lines]
@@ -58,12 +59,13 @@ struct GlenoidStability {
   Eigen::VectorXd nearest_b, nearest_c, nearest_lower, nearest_upper;
 };
 
-// Sized for `model` (needs model.glenoid.enabled) and `axes` constrained axes.
-GlenoidStability make_glenoid_stability(const Model& model, int axes);
+// Sized for `model` (needs model.glenoid.enabled) and `axes` constrained axes; the rows go to
+// G a <= g from row `first_row` on.
+GlenoidStability make_glenoid_stability(const Model& model, int axes, int first_row = 0);
 
 // Writes the stability rows of the evaluated posture into problem.inequality_matrix and
-// inequality_bounds (sized once, glenoid_stability_rows(model) x lines), with the loads the
-// torques were computed from (hand load, and the weights if `weights`). Allocation-free.
+// inequality_bounds (grown once to hold them), with the loads the torques were computed from
+// (hand load, and the weights if `weights`). Allocation-free once sized.
 void fill_glenoid_stability(const Model& model, const Data& data, const HandLoad& hand, bool weights,
                             GlenoidStability& stability, ActivationProblem& problem);
 
@@ -72,7 +74,8 @@ GlenoidLoad glenoid_load_at(const Model& model, const GlenoidStability& stabilit
 
 // For a request whose torques are reachable but not inside the cone: the activations that meet
 // the torques with the force least outside the polygon (the largest side violation in N,
-// minimised, an LP), and its glenoid load. Returns false if the LP fails.
+// minimised, an LP; other inequality rows of the problem are left out), and its glenoid load.
+// Returns false if the LP fails.
 bool nearest_glenoid_force(const Model& model, GlenoidStability& stability, const ActivationProblem& problem,
                            Eigen::VectorXd& activations, GlenoidLoad& load);
 

@@ -21,7 +21,8 @@ JointReactions make_joint_reactions(const Model& model) {
 }
 
 void compute_joint_reactions(const Model& model, const Data& data, const Eigen::Ref<const Eigen::VectorXd>& tensions,
-                             const HandLoad& hand, bool weights, JointReactions& out) {
+                             const HandLoad& hand, bool weights, JointReactions& out,
+                             const ThoraxContact* contact) {
   assert(tensions.size() == static_cast<Eigen::Index>(model.lines.size()));
   assert(out.joints.size() == model.joints.size() && out.body_force.size() == model.bodies.size());
   const int n_bodies = static_cast<int>(model.bodies.size());
@@ -48,6 +49,8 @@ void compute_joint_reactions(const Model& model, const Data& data, const Eigen::
     apply(model.hand_body, data.world_T_body[model.hand_body] * model.hand_point, hand.force);
     moment[model.hand_body] += hand.moment;
   }
+  if (contact && contact->body >= 0)
+    for (int k = 0; k < 2; ++k) apply(contact->body, contact->points[k], contact->forces[k]);
 
   // Each body's subtree: bodies are ordered parent first, so a backward sweep adds every
   // subtree into its parent after the subtree itself is complete.

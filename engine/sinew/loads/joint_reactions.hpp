@@ -20,8 +20,10 @@
 // (a_c the coordinate's world axis, τ_loads the static torques of the same loads, r the moment
 // arms, T the tensions): zero about every axis whose torque the muscles were solved to balance
 // against those loads, the frictionless joint carrying no moment about a free axis; the moment
-// the joint itself must carry about the other axes (SC.y, the AC axes: in the body the
-// scapulothoracic contact and the ligaments carry it, which this model does not yet have).
+// the joint itself must carry about the other axes. With the girdle in equilibrium
+// (loads/girdle_equilibrium.hpp) the thorax's push on the scapula is one of the loads, and SC
+// and AC then carry no moment about any axis.
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,6 +33,16 @@
 #include "sinew/model/model.hpp"
 
 namespace sinew {
+
+// The thorax's push on the scapula at the two guide points (TS, AI): world points and forces
+// (N, along the thorax's outward normal). body < 0: none.
+struct ThoraxContact {
+  int body = -1;                         // the scapula
+  int thorax = -1;                       // the body that pushes (the thorax ellipsoid's)
+  std::array<Vec3, 2> points{Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, 2> normals{Vec3::Zero(), Vec3::Zero()};  // unit, out of the thorax
+  std::array<Vec3, 2> forces{Vec3::Zero(), Vec3::Zero()};   // N, on the scapula
+};
 
 struct JointReaction {
   Vec3 force = Vec3::Zero();            // N, world: the parent body's force on the child
@@ -68,10 +80,12 @@ JointReactions make_joint_reactions(const Model& model);
 
 // The reactions at every joint for the evaluated posture in `data` (forward kinematics and
 // wrapped lines), line tensions `tensions` [n_lines] (N, e.g. activation × F_max), the hand
-// load, and the segment weights if `weights`. Also the glenoid load when the model has one.
-// Allocation-free.
+// load, the segment weights if `weights`, and the thorax's push on the scapula if `contact`
+// (its reaction on the thorax is left out, as every load on the root is). Also the glenoid load
+// when the model has one. Allocation-free.
 void compute_joint_reactions(const Model& model, const Data& data, const Eigen::Ref<const Eigen::VectorXd>& tensions,
-                             const HandLoad& hand, bool weights, JointReactions& out);
+                             const HandLoad& hand, bool weights, JointReactions& out,
+                             const ThoraxContact* contact = nullptr);
 
 // The glenoid load of the reaction `reaction` at Model::glenoid.joint. Needs model.glenoid.enabled.
 GlenoidLoad glenoid_load(const Model& model, const Data& data, const JointReaction& reaction);
