@@ -7,10 +7,16 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(sinew_studio_core STATIC
-  activations.cpp camera.cpp chart_rows.cpp document.cpp editor.cpp interaction.cpp line_path.cpp
-  scenario.cpp scene.cpp script.cpp)
+  activations.cpp bone_mesh.cpp bone_meshes.cpp camera.cpp chart_rows.cpp document.cpp editor.cpp interaction.cpp line_path.cpp
+  scenario.cpp scene.cpp script.cpp tubes.cpp)
 target_include_directories(sinew_studio_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(sinew_studio_core PUBLIC sinew_engine PRIVATE yaml-cpp)
+target_link_libraries(sinew_studio_core PUBLIC sinew_engine PRIVATE yaml-cpp PkgConfig::TINYXML2)
+# The bone meshes and their licence (studio/assets); the app finds them here.
+target_compile_definitions(sinew_studio_core PUBLIC SINEW_STUDIO_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+
+# The converter that made studio/assets/bones/*.mesh from the DAS4 .vtp files.
+add_executable(sinew-mesh-convert tools/convert_meshes.cpp)
+target_link_libraries(sinew-mesh-convert PRIVATE sinew_studio_core yaml-cpp CLI11::CLI11)
 
 # Dear ImGui's GLFW and OpenGL 3 backends ship as sources with Debian's libimgui-dev.
 set(imgui_backends /usr/share/doc/libimgui-dev/examples/backends)

@@ -29,6 +29,11 @@ namespace {
 constexpr int kSettleFrames = 3;
 // Weight of the newest frame in the smoothed timings shown on screen.
 constexpr double kSmoothing = 0.1;
+// A press and release closer than this (px) is a click, not a drag.
+constexpr double kClickSlop = 4;
+// Tubes thinner than this many pixels on screen are picked as if this thick.
+constexpr double kPickTolerancePixels = 4;
+
 
 struct App {
   explicit App(Document doc) : editor(std::move(doc)) {}
@@ -37,14 +42,32 @@ struct App {
   Interaction interaction;
   PanelState panels;
   Scene scene;
+  BoneMeshSet bones;
+  SceneOptions scene_options;
   std::uint64_t scene_version = ~std::uint64_t{0}, scene_view_version = 0;
+
   std::unique_ptr<Renderer> renderer;
+  double press_x = 0, press_y = 0;  // where the left button went down, for a plain click
+  bool plain_press = false;
+  bool pointer_moved = false;  // no hover until the pointer moves (a screenshot has no mouse)
   bool show_panels = true;
   int width = 0, height = 0;
 
   Viewport viewport() const { return scene_viewport(width, height, show_panels); }
   void handle(const InputEvent& e) {
     const Viewport vp = viewport();
+    if (e.type == InputEvent::Type::move) pointer_moved = true;
+    // A plain left click (no modifier, no posing key, the mouse still) selects the line under
+    // it, or clears the selection over nothing.
+    const double mx = interaction.mouse_x(), my = interaction.mouse_y();
+    if (e.button == Button::left && e.type == InputEvent::Type::button_down) {
+      plain_press = !interaction.held("alt") && !interaction.held("shift") && !interaction.held("ctrl") &&
+                    interaction.posing_joint(editor.document().model) < 0;
+      press_x = mx, press_y = my;
+    } else if (e.button == Button::left && e.type == InputEvent::Type::button_up && plain_press) {
+      plain_press = false;
+      if (std::hypot(mx - press_x, my - press_y) < kClickSlop) panels.selected_line = panels.hovered_line;
+    }
     interaction.handle(e, editor, camera, vp, [&](double x, double y) {
       return renderer->pick(x, y, camera, vp, height);
     });
@@ -52,6 +75,24 @@ struct App {
 };
 
 App* app_of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
+
+// The line under the mouse: the nearest tube the pixel's ray meets, unless a surface drawn
+// in front of it (a bone) is nearer, from the depth buffer of the frame just drawn.
+int hovered_line(App& app) {
+  const Viewport vp = app.viewport();
+  const double x = app.interaction.mouse_x(), y = app.interaction.mouse_y();
+  if (x < vp.x || y < vp.y || x >= vp.x + vp.width || y >= vp.y + vp.height) return -1;
+  const Eigen::Vector3d near = app.camera.unproject(x + 0.5, y + 0.5, 0, vp), far = app.camera.unproject(x + 0.5, y + 0.5, 1, vp);
+  const Eigen::Vector3d dir = (far - near).normalized();
+  const double m_per_px = 2 * app.camera.distance * std::tan(app.camera.fov_y / 2) / std::max(vp.height, 1);
+  const TubeHit hit = pick_tube(app.scene.tubes.segments, near, dir, kPickTolerancePixels / 2 * m_per_px);
+  if (hit.line < 0) return -1;
+  if (const auto surface = app.renderer->pick(x, y, app.camera, vp, app.height)) {
+    const double tolerance = kPickTolerancePixels * m_per_px;
+    if ((*surface - near).dot(dir) < hit.distance - tolerance) return -1;  // behind a bone
+  }
+  return hit.line;
+}
 
 const char* key_name(int key) {
   switch (key) {
@@ -90,6 +131,7 @@ void on_button(GLFWwindow* w, int button, int action, int) {
   const Button b = button == GLFW_MOUSE_BUTTON_LEFT ? Button::left
                    : button == GLFW_MOUSE_BUTTON_RIGHT ? Button::right : Button::middle;
   if (action == GLFW_PRESS && ImGui::GetIO().WantCaptureMouse) return;
+
   app.handle({action == GLFW_PRESS ? InputEvent::Type::button_down : InputEvent::Type::button_up, "", b,
               app.interaction.mouse_x(), app.interaction.mouse_y()});
 }
@@ -181,6 +223,18 @@ int run_app(const AppOptions& o) {
   if (o.chart == "max_torque") app.panels.chart = ChartKind::max_torques;
   else if (o.chart == "activations") app.panels.chart = ChartKind::activations;
   app.panels.chart_joint = std::max(app.editor.document().model.joint_index(o.chart_joint), 0);
+  {
+    const Model& m = app.editor.document().model;
+    app.bones = load_bone_meshes(m, SINEW_STUDIO_ASSETS);
+    app.renderer->set_bone_meshes(app.bones);
+    app.panels.colouring = o.colouring == "moment_arm" ? LineColouring::moment_arm
+                           : o.colouring == "max_torque" ? LineColouring::max_torque : LineColouring::activation;
+    app.panels.colour_coordinate = std::max(m.coordinate_index(o.colour_coordinate), 0);
+    if (!o.select_line.empty()) {
+      app.panels.selected_line = m.line_index(o.select_line);
+      if (app.panels.selected_line < 0) throw std::runtime_error("--select: no action line '" + o.select_line + "'");
+    }
+  }
 
   std::size_t next_event = 0;
   int frame = 0;
@@ -196,8 +250,10 @@ int run_app(const AppOptions& o) {
     if (o.measure_frames > 0) app.editor.touch();
     if (app.editor.evaluate()) engine_times.push_back(app.editor.document().engine_seconds);
     const Document& doc = app.editor.document();
-    if (app.scene_version != doc.version || app.scene_view_version != doc.view_version) {
-      app.scene = build_scene(doc);
+    const SceneOptions options{&app.bones, app.panels.colouring, app.panels.colour_coordinate, app.panels.selected_line};
+    if (app.scene_version != doc.version || app.scene_view_version != doc.view_version || !(options == app.scene_options)) {
+      app.scene_options = options;
+      app.scene = build_scene(doc, options);
       app.scene_version = doc.version;
       app.scene_view_version = doc.view_version;
     }
@@ -221,10 +277,15 @@ int run_app(const AppOptions& o) {
     if (app.show_panels) {
       draw_controls(app.editor, app.panels, app.height);
       draw_charts(app.editor, app.panels, app.width, app.height);
-      draw_view_legend(doc, app.viewport());
+      draw_view_legend(doc, app.scene, app.panels, app.viewport());
+      draw_selection(doc, app.panels, app.viewport());
     }
+    draw_orientation(app.camera, app.viewport());
+    if (!ImGui::GetIO().WantCaptureMouse) draw_hover(doc, app.scene, app.panels);
     ImGui::Render();
     app.renderer->draw(app.scene, app.camera, app.viewport(), app.width, app.height);
+    // Hover for the next frame's tooltip, from this frame's depth (skipped while dragging).
+    if (app.pointer_moved && !ImGui::GetIO().WantCaptureMouse && !ImGui::IsAnyMouseDown()) app.panels.hovered_line = hovered_line(app);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
 
@@ -245,8 +306,10 @@ int run_app(const AppOptions& o) {
   if (o.measure_frames > 0) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::sort(engine_times.begin(), engine_times.end());
-    std::printf("%d frames at %dx%d, %d samples, %zu solids, in %.2f s: %.1f fps; engine median %.1f us per evaluation\n",
-                frame, app.width, app.height, samples, app.scene.solids.size(), seconds, frame / seconds,
+    std::printf("%d frames at %dx%d, %d samples, %zu solids, %zu bone meshes, %zu tube triangles, %d draw calls (3D), "
+                "in %.2f s: %.1f fps; engine median %.1f us per evaluation\n",
+                frame, app.width, app.height, samples, app.scene.solids.size(), app.scene.bones.size(),
+                app.scene.tubes.indices.size() / 3, app.renderer->draw_calls(), seconds, frame / seconds,
                 engine_times.empty() ? 0.0 : engine_times[engine_times.size() / 2] * 1e6);
   }
   if (!o.save_scenario_file.empty()) save_scenario(o.save_scenario_file, app.editor.document(), &app.camera);

@@ -26,6 +26,9 @@ struct AppOptions {
   bool panels = true;                     // false: the 3D view only
   int measure_frames = 0;                 // >0: run this many frames, print fps, exit
   int samples = kAutoSamples;             // multisampling: 0 off, N samples, or kAutoSamples
+  std::string select_line;                // a line selected at start (its name)
+  std::string colouring = "activation";   // tube colour: activation, moment_arm, max_torque
+  std::string colour_coordinate = "GH.z"; // moment arm / max torque colouring: about this
 };
 
 int run_app(const AppOptions& options);

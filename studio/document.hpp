@@ -37,7 +37,8 @@ struct Settings {
   std::vector<bool> line_visible;  // [n_lines]
   std::vector<bool> obstacle_visible;  // [n_obstacles]
   bool show_frames = true;         // joint frames (x red, y green, z blue)
-  bool show_thorax = true;         // the thorax ellipsoid the scapula glides on
+  bool show_thorax = true;         // the thorax: its ribcage mesh, or the ellipsoid the scapula glides on
+  bool show_obstacles = false;     // the wrapping obstacles (wireframes), each as obstacle_visible says
   bool segment_weights = false;    // add the torques that hold the arm up against gravity
 };
 

@@ -156,6 +156,12 @@ void Editor::set_show_thorax(bool v) {
   shown();
 }
 
+void Editor::set_show_obstacles(bool v) {
+  step("show obstacles");
+  doc_.settings.show_obstacles = v;
+  shown();
+}
+
 void Editor::set_segment_weights(bool v) {
   step("segment weights");
   doc_.settings.segment_weights = v;

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   cli.add_option("--samples", o.samples,
                  "Multisample anti-aliasing samples (0 = off; default 4, or 0 on Mesa's software renderer)")
       ->check(CLI::Range(0, 16));
+  cli.add_option("--select", o.select_line, "Select this action line at start (its name)");
+  cli.add_option("--colour", o.colouring, "Tube colour: activation, moment_arm, max_torque")
+      ->check(CLI::IsMember({"activation", "moment_arm", "max_torque"}));
+  cli.add_option("--colour-about", o.colour_coordinate, "Coordinate of the moment arm / max torque colouring (e.g. GH.z)");
   bool no_panels = false;
   cli.add_flag("--no-panels", no_panels, "The 3D view only, without controls and charts");
   cli.add_option("--measure-frames", o.measure_frames,

@@ -24,30 +24,46 @@ constexpr float kPi = 3.14159265f;
 const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+layout(location = 2) in vec4 vertex_colour;
 uniform mat4 mvp;
 uniform mat4 model;
 uniform mat3 normal_matrix;
+uniform bool use_vertex_colour;
+uniform vec4 colour;
 out vec3 world_position;
 out vec3 world_normal;
+out vec4 base_colour;
 void main() {
   world_position = (model * vec4(position, 1.0)).xyz;
   world_normal = normal_matrix * normal;
+  base_colour = use_vertex_colour ? vertex_colour : colour;
   gl_Position = mvp * vec4(position, 1.0);
 })";
 
-// A headlight with a little specular, lit from both sides so translucent shells read.
+// Two lights that move with the camera (a key light from the upper left, a dimmer fill from
+// the lower right) over a sky-and-ground ambient term, with a little specular from the key;
+// faces seen from behind are lit as their front, so open tube ends and shells read.
 const char* kFragmentShader = R"(#version 330 core
 in vec3 world_position;
 in vec3 world_normal;
-uniform vec4 colour;
+in vec4 base_colour;
 uniform vec3 eye;
+uniform vec3 key_direction;   // towards the light, unit
+uniform vec3 fill_direction;
+uniform bool unlit;
 out vec4 fragment;
 void main() {
+  if (unlit) { fragment = base_colour; return; }
   vec3 n = normalize(world_normal);
-  vec3 l = normalize(eye - world_position);
-  float d = abs(dot(n, l));
-  float s = pow(d, 40.0);
-  fragment = vec4(colour.rgb * (0.3 + 0.7 * d) + vec3(0.25 * s), colour.a);
+  vec3 v = normalize(eye - world_position);
+  if (dot(n, v) < 0.0) n = -n;
+  float key = max(dot(n, key_direction), 0.0);
+  float fill = max(dot(n, fill_direction), 0.0);
+  float sky = 0.5 + 0.5 * n.y;
+  vec3 h = normalize(key_direction + v);
+  float spec = pow(max(dot(n, h), 0.0), 32.0);
+  vec3 c = base_colour.rgb * (0.18 + 0.12 * sky + 0.65 * key + 0.25 * fill) + vec3(0.18 * spec);
+  fragment = vec4(c, base_colour.a);
 })";
 
 unsigned compile(GLenum type, const char* source) {
@@ -83,11 +99,61 @@ Renderer::Renderer() {
   u_normal_ = glGetUniformLocation(program_, "normal_matrix");
   u_colour_ = glGetUniformLocation(program_, "colour");
   u_eye_ = glGetUniformLocation(program_, "eye");
+  u_key_ = glGetUniformLocation(program_, "key_direction");
+  u_fill_ = glGetUniformLocation(program_, "fill_direction");
+  u_vertex_colour_ = glGetUniformLocation(program_, "use_vertex_colour");
+  u_unlit_ = glGetUniformLocation(program_, "unlit");
 
   sphere_ = make_sphere(kSegments, kRings);
   cylinder_ = make_cylinder(kSegments);
   thin_sphere_ = make_sphere(kThinSegments, kThinRings);
   thin_cylinder_ = make_cylinder(kThinSegments);
+
+  // The tubes: position, normal, colour per vertex; contents streamed every frame.
+  glGenVertexArrays(1, &tubes_.vao);
+  glBindVertexArray(tubes_.vao);
+  glGenBuffers(1, &tubes_.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, tubes_.vbo);
+  glGenBuffers(1, &tubes_.ebo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, tubes_.ebo);
+  const GLsizei stride = kTubeVertexFloats * sizeof(float);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  glBindVertexArray(0);
+
+  // The floor grid: lines, streamed when drawn (a few dozen vertices).
+  glGenVertexArrays(1, &floor_.vao);
+  glBindVertexArray(floor_.vao);
+  glGenBuffers(1, &floor_.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, floor_.vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+}
+
+void Renderer::set_bone_meshes(const BoneMeshSet& bones) {
+  for (Mesh& m : bones_) free_mesh(m);
+  bones_.clear();
+  for (const TriangleMesh& t : bones.meshes) {
+    std::vector<float> v;
+    v.reserve(t.positions.size() * 6);
+    for (std::size_t i = 0; i < t.positions.size(); ++i)
+      push(v, t.positions[i].x(), t.positions[i].y(), t.positions[i].z(), t.normals[i].x(), t.normals[i].y(), t.normals[i].z());
+    bones_.push_back(make_mesh(v, std::vector<unsigned>(t.indices.begin(), t.indices.end())));
+  }
+}
+
+void Renderer::free_mesh(Mesh& m) {
+  glDeleteBuffers(1, &m.vbo);
+  glDeleteBuffers(1, &m.ebo);
+  glDeleteVertexArrays(1, &m.vao);
+  m = Mesh{};
 }
 
 Renderer::Mesh Renderer::make_sphere(int segments, int rings) {
@@ -136,11 +202,8 @@ Renderer::Mesh Renderer::make_cylinder(int segments) {
   return make_mesh(v, idx);
 }
 Renderer::~Renderer() {
-  for (Mesh* m : {&sphere_, &cylinder_, &thin_sphere_, &thin_cylinder_}) {
-    glDeleteBuffers(1, &m->vbo);
-    glDeleteBuffers(1, &m->ebo);
-    glDeleteVertexArrays(1, &m->vao);
-  }
+  for (Mesh* m : {&sphere_, &cylinder_, &thin_sphere_, &thin_cylinder_, &tubes_, &floor_}) free_mesh(*m);
+  for (Mesh& m : bones_) free_mesh(m);
   glDeleteProgram(program_);
 }
 
@@ -163,20 +226,65 @@ Renderer::Mesh Renderer::make_mesh(const std::vector<float>& vertices, const std
   return m;
 }
 
-void Renderer::draw_solid(const Solid& s, const Eigen::Matrix4f& vp) {
-  const Eigen::Matrix4f mvp = vp * s.world_T_shape;
-  const Eigen::Matrix3f normal = s.world_T_shape.block<3, 3>(0, 0).inverse().transpose();
+void Renderer::set_model(const Eigen::Matrix4f& world_T_shape, const Eigen::Matrix4f& vp) {
+  const Eigen::Matrix4f mvp = vp * world_T_shape;
+  const Eigen::Matrix3f normal = world_T_shape.block<3, 3>(0, 0).inverse().transpose();
   glUniformMatrix4fv(u_mvp_, 1, GL_FALSE, mvp.data());
-  glUniformMatrix4fv(u_model_, 1, GL_FALSE, s.world_T_shape.data());
+  glUniformMatrix4fv(u_model_, 1, GL_FALSE, world_T_shape.data());
   glUniformMatrix3fv(u_normal_, 1, GL_FALSE, normal.data());
+}
+
+void Renderer::draw_solid(const Solid& s, const Eigen::Matrix4f& vp) {
+  set_model(s.world_T_shape, vp);
   glUniform4fv(u_colour_, 1, s.colour.data());
   const bool thin = s.world_T_shape.block<3, 1>(0, 0).norm() < kThinRadius;  // the x scale is the radius
   const Mesh& m = s.shape == Shape::sphere ? (thin ? thin_sphere_ : sphere_) : (thin ? thin_cylinder_ : cylinder_);
   glBindVertexArray(m.vao);
   glDrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
+  ++draw_calls_;
+}
+
+void Renderer::draw_tubes(const TubeBatch& t) {
+  if (t.indices.empty()) return;
+  glBindVertexArray(tubes_.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, tubes_.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(t.vertices.size() * sizeof(float)), t.vertices.data(), GL_STREAM_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(t.indices.size() * sizeof(std::uint32_t)), t.indices.data(), GL_STREAM_DRAW);
+  glUniform1i(u_vertex_colour_, 1);
+  glDrawElements(GL_TRIANGLES, GLsizei(t.indices.size()), GL_UNSIGNED_INT, nullptr);
+  glUniform1i(u_vertex_colour_, 0);
+  ++draw_calls_;
+}
+
+// A 10 cm grid on a floor a little below the model, so up and the size of things read.
+void Renderer::draw_floor(const Scene& scene) {
+  constexpr float kSpacing = 0.1f, kHalfWidth = 1.0f, kDrop = 0.05f;  // m
+  if (scene.bounds.isEmpty()) return;
+  const Eigen::Vector3f c = scene.bounds.center().cast<float>();
+  const float y = float(scene.bounds.min().y()) - kDrop;
+  const float x0 = std::round(c.x() / kSpacing) * kSpacing, z0 = std::round(c.z() / kSpacing) * kSpacing;
+  std::vector<float> v;
+  const int n = int(std::lround(kHalfWidth / kSpacing));
+  for (int k = -n; k <= n; ++k) {
+    const float o = k * kSpacing;
+    push(v, x0 + o, y, z0 - kHalfWidth, 0, 1, 0);
+    push(v, x0 + o, y, z0 + kHalfWidth, 0, 1, 0);
+    push(v, x0 - kHalfWidth, y, z0 + o, 0, 1, 0);
+    push(v, x0 + kHalfWidth, y, z0 + o, 0, 1, 0);
+  }
+  glBindVertexArray(floor_.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, floor_.vbo);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+  const Eigen::Vector4f grid(0.34f, 0.36f, 0.42f, 1.0f);
+  glUniform4fv(u_colour_, 1, grid.data());
+  glUniform1i(u_unlit_, 1);
+  glDrawArrays(GL_LINES, 0, GLsizei(v.size() / 6));
+  glUniform1i(u_unlit_, 0);
+  ++draw_calls_;
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp, int fb_w, int fb_h) {
+  draw_calls_ = 0;
   glViewport(0, 0, fb_w, fb_h);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(kBackgroundColour.x(), kBackgroundColour.y(), kBackgroundColour.z(), 1);
@@ -190,11 +298,44 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
   const Eigen::Matrix4f vpm = camera.view_projection(vp).cast<float>();
   const Eigen::Vector3f eye = camera.eye().cast<float>();
   glUniform3fv(u_eye_, 1, eye.data());
+  const Eigen::Matrix4d view = camera.view();
+  const Eigen::Vector3d right = view.block<1, 3>(0, 0).transpose(), up = view.block<1, 3>(1, 0).transpose(),
+                        back = view.block<1, 3>(2, 0).transpose();
+  const Eigen::Vector3f key = (-0.5 * right + 0.6 * up + 0.8 * back).normalized().cast<float>();
+  const Eigen::Vector3f fill = (0.7 * right - 0.3 * up + 0.6 * back).normalized().cast<float>();
+  glUniform3fv(u_key_, 1, key.data());
+  glUniform3fv(u_fill_, 1, fill.data());
+  glUniform1i(u_vertex_colour_, 0);
+  glUniform1i(u_unlit_, 0);
 
+  set_model(Eigen::Matrix4f::Identity(), vpm);
+  draw_floor(scene);
+  // Bone meshes are closed surfaces from other tools, not all wound one way: no culling.
+  glDisable(GL_CULL_FACE);
+  for (const MeshInstance& b : scene.bones) {
+    if (b.mesh < 0 || b.mesh >= int(bones_.size())) continue;
+    set_model(b.world_T_mesh, vpm);
+    glUniform4fv(u_colour_, 1, b.colour.data());
+    glBindVertexArray(bones_[b.mesh].vao);
+    glDrawElements(GL_TRIANGLES, bones_[b.mesh].index_count, GL_UNSIGNED_INT, nullptr);
+    ++draw_calls_;
+  }
+  glEnable(GL_CULL_FACE);
   std::vector<const Solid*> translucent;
   for (const Solid& s : scene.solids) {
     if (s.colour.w() < 1) translucent.push_back(&s);
     else draw_solid(s, vpm);
+  }
+  set_model(Eigen::Matrix4f::Identity(), vpm);
+  draw_tubes(scene.tubes);
+  if (!scene.wire_solids.empty()) {
+    glDisable(GL_CULL_FACE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glUniform1i(u_unlit_, 1);
+    for (const Solid& s : scene.wire_solids) draw_solid(s, vpm);
+    glUniform1i(u_unlit_, 0);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    glEnable(GL_CULL_FACE);
   }
   // Back to front, without writing depth, so shells behind shells still show.
   std::sort(translucent.begin(), translucent.end(), [&](const Solid* a, const Solid* b) {

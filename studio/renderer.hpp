@@ -1,6 +1,8 @@
 #pragma once
-// Draws a Scene with OpenGL 3.3 core: shaded unit spheres and cylinders, opaque first, then
-// translucent ones back to front. Also reads pixels and depth back (screenshots, picking).
+// Draws a Scene with OpenGL 3.3 core: a floor grid, the bone meshes (uploaded once), shaded unit
+// spheres and cylinders, the muscle tubes (one batch, one draw call), obstacles as wireframes,
+// translucent shapes last, back to front. Also reads pixels and depth back (screenshots,
+// picking).
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +22,10 @@ class Renderer {
   // Clears the whole framebuffer and draws the scene into `vp` (window pixels, top-left
   // origin; the framebuffer is assumed to have the window's size).
   void draw(const Scene& scene, const Camera& camera, const Viewport& vp, int fb_width, int fb_height);
+  // Uploads the bone meshes a scene's MeshInstances refer to (replacing any before).
+  void set_bone_meshes(const BoneMeshSet& bones);
+  // Draw calls issued by the last draw(), for the frame-rate report.
+  int draw_calls() const { return draw_calls_; }
   // The world point under a window pixel, from the depth buffer; nullopt over the background.
   std::optional<Eigen::Vector3d> pick(double x, double y, const Camera& camera, const Viewport& vp,
                                       int fb_height) const;
@@ -32,12 +38,20 @@ class Renderer {
     int index_count = 0;
   };
   Mesh make_mesh(const std::vector<float>& vertices, const std::vector<unsigned>& indices);
+  void free_mesh(Mesh& m);
+  void set_model(const Eigen::Matrix4f& world_T_shape, const Eigen::Matrix4f& view_projection);
+  void draw_tubes(const TubeBatch& tubes);
+  void draw_floor(const Scene& scene);
   Mesh make_sphere(int segments, int rings);
   Mesh make_cylinder(int segments);
   void draw_solid(const Solid& s, const Eigen::Matrix4f& view_projection);
 
   unsigned program_ = 0;
-  int u_mvp_ = -1, u_model_ = -1, u_normal_ = -1, u_colour_ = -1, u_eye_ = -1;
+  int u_mvp_ = -1, u_model_ = -1, u_normal_ = -1, u_colour_ = -1, u_eye_ = -1, u_key_ = -1, u_fill_ = -1;
+  int u_vertex_colour_ = -1, u_unlit_ = -1;
+  std::vector<Mesh> bones_;
+  Mesh tubes_, floor_;                  // rewritten every frame they change
+  int draw_calls_ = 0;
   Mesh sphere_, cylinder_;              // bones, heads, obstacles
   Mesh thin_sphere_, thin_cylinder_;    // action lines and frame axes: a few pixels across
 };

@@ -88,8 +88,7 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
   if (auto u = root["unconstrained"])
     for (auto n : u) doc.settings.constrained[r.coordinate(doc, n, "unconstrained")] = false;
   if (auto f = root["show_lines"]; f && !f.as<bool>()) doc.settings.line_visible.assign(m.lines.size(), false);
-  if (auto f = root["show_obstacles"]; f && !f.as<bool>())
-    doc.settings.obstacle_visible.assign(m.obstacles.size(), false);
+  if (auto f = root["show_obstacles"]) doc.settings.show_obstacles = f.as<bool>();
   if (auto h = root["hidden_lines"])
     for (auto n : h) {
       const int i = m.line_index(n.as<std::string>());
@@ -157,6 +156,7 @@ std::string scenario_text(const Document& doc, const Camera* camera) {
   out << YAML::EndSeq;
   out << YAML::Key << "show_frames" << YAML::Value << doc.settings.show_frames;
   out << YAML::Key << "show_thorax" << YAML::Value << doc.settings.show_thorax;
+  out << YAML::Key << "show_obstacles" << YAML::Value << doc.settings.show_obstacles;
   if (camera) {
     out << YAML::Key << "view" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "target" << YAML::Value << YAML::Flow << YAML::BeginSeq << camera->target.x()

@@ -1,6 +1,7 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sinew::studio {
 
@@ -45,50 +46,91 @@ void capsule(Scene& s, const Vec3& a, const Vec3& b, double r, const Eigen::Vect
   sphere(s, b, r, colour);
 }
 
-void add_bones(const Document& doc, Scene& s) {
+Eigen::Matrix4f to_matrix(const Transform& t) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+  m.block<3, 3>(0, 0) = t.rotation;
+  m.block<3, 1>(0, 3) = t.translation;
+  return m.cast<float>();
+}
+
+// A simple hand in the hand frame (origin at the wrist): a flat palm and five fingers, sized
+// for an adult hand (palm about 9 cm long and 8 cm wide). Not anatomy: it shows where the
+// hand is and which way the palm faces.
+void add_hand(const Document& doc, const BoneMeshSet* bones, Scene& s) {
+  const Model& m = doc.model;
+  const int hand = m.body_index("hand");
+  if (hand < 0) return;
+  const Transform& w = doc.data.world_T_body[hand];
+  const Vec3 com = m.bodies[hand].centre_of_mass;
+  if (com.norm() < 1e-3) return;  // no direction to lay the hand along
+  const Vec3 along = com.normalized();
+  const Vec3 normal0 = bones ? bones->palm_normal : Vec3::UnitX(), side0 = bones ? bones->thumb_side : -Vec3::UnitZ();
+  const Vec3 normal = (normal0 - along * along.dot(normal0)).normalized();
+  const Vec3 side = normal.cross(along).dot(side0) >= 0 ? normal.cross(along) : along.cross(normal);
+  const auto world = [&](double l, double a, double n) { return Vec3(w * (l * along + a * side + n * normal)); };
+  Mat3 palm_axes;
+  palm_axes.col(0) = w.rotation * side;
+  palm_axes.col(1) = w.rotation * along;
+  palm_axes.col(2) = w.rotation * normal;
+  s.solids.push_back({Shape::sphere, to_matrix(palm_axes, world(0.05, 0, 0), Vec3(0.04, 0.05, 0.014)), kBoneColour});
+  const double finger_at[4] = {0.028, 0.009, -0.01, -0.028}, finger_length[4] = {0.07, 0.078, 0.073, 0.058};
+  for (int f = 0; f < 4; ++f)
+    capsule(s, world(0.09, finger_at[f], 0), world(0.09 + finger_length[f], finger_at[f] * 1.1, 0.012), 0.0075, kBoneColour);
+  capsule(s, world(0.02, 0.03, 0.005), world(0.05, 0.055, 0.02), 0.01, kBoneColour);  // the thumb's metacarpal
+  capsule(s, world(0.05, 0.055, 0.02), world(0.085, 0.07, 0.03), 0.0085, kBoneColour);
+}
+
+void add_bones(const Document& doc, const BoneMeshSet* bones, Scene& s) {
   const Model& m = doc.model;
   const Data& d = doc.data;
+  const auto has_mesh = [&](int body) { return bones && bones->has(body); };
+  for (int b = 0; b < int(m.bodies.size()); ++b) {
+    if (!has_mesh(b)) continue;
+    if (b == m.scapulothoracic.thorax.body && !doc.settings.show_thorax) continue;
+    if (b == 0 && !doc.settings.show_thorax) continue;
+    s.bones.push_back({bones->body_mesh[b], to_matrix(d.world_T_body[b]), kBoneColour});
+  }
   const auto origin = [&](int body) { return Vec3(d.world_T_body[body].translation); };
-  // Each body: a shaft from its own origin (its proximal joint centre) to every child joint.
+  // Each body without a mesh: a shaft from its own origin (its proximal joint centre) to every
+  // child joint.
   for (const Joint& j : m.joints) {
-    if (j.parent < 0 || j.child < 0 || j.parent == 0) continue;  // thorax: its ellipsoid
+    if (j.parent < 0 || j.child < 0 || j.parent == 0 || has_mesh(j.parent)) continue;  // thorax: its surface
     const Vec3 a = origin(j.parent), b = d.world_T_body[j.parent] * j.parent_T_reference.translation;
     capsule(s, a, b, kShaftRadius, kBoneColour);
   }
   for (const Joint& j : m.joints)
-    if (j.type != JointType::weld) sphere(s, d.world_T_reference[&j - &m.joints[0]].translation, kJointRadius, kBoneColour);
+    if (j.type != JointType::weld && !(has_mesh(j.parent) && has_mesh(j.child)) && j.child >= 0)
+      sphere(s, d.world_T_reference[&j - &m.joints[0]].translation, kJointRadius, kBoneColour);
 
   // The scapula as the triangle of AC, the two medial-border guide points and the glenoid.
   const auto& st = m.scapulothoracic;
-  if (st.enabled && st.scapula >= 0) {
+  if (st.enabled && st.scapula >= 0 && !has_mesh(st.scapula)) {
     const Transform& w = d.world_T_body[st.scapula];
     const Vec3 ts = w * st.guide_points[0], ai = w * st.guide_points[1], ac = origin(st.scapula);
     capsule(s, ac, ts, kScapulaEdgeRadius, kBoneColour);
     capsule(s, ts, ai, kScapulaEdgeRadius, kBoneColour);
     capsule(s, ai, ac, kScapulaEdgeRadius, kBoneColour);
-    if (st.humerus >= 0) {
-      capsule(s, ai, origin(st.humerus), kScapulaEdgeRadius, kBoneColour);
-      sphere(s, origin(st.humerus), kHumeralHeadRadius, kBoneColour);
-    }
+    if (st.humerus >= 0) capsule(s, ai, origin(st.humerus), kScapulaEdgeRadius, kBoneColour);
   }
+  if (st.enabled && st.humerus >= 0 && !has_mesh(st.humerus))
+    sphere(s, origin(st.humerus), kHumeralHeadRadius, kBoneColour);
 
   // Forearm: the ulna's shaft runs along the pronation axis (radial head to distal ulna);
-  // the radius from its head to the wrist; the hand from the wrist past its centre of mass.
+  // the radius from its head to the wrist.
   const int ulna = m.body_index("ulna"), radius = m.body_index("radius"), hand = m.body_index("hand");
   if (ulna >= 0 && radius >= 0 && hand >= 0 && m.bodies[radius].joint >= 0) {
     const Joint& ur = m.joints[m.bodies[radius].joint];
     const Vec3 head = origin(radius), wrist = origin(hand);
-    if (ur.coordinate_count == 1) {
+    if (ur.coordinate_count == 1 && !has_mesh(ulna)) {
       const Vec3 axis = d.coordinate_motion[ur.first_coordinate].angular.normalized();
       const Vec3 distal_ulna = head + axis * axis.dot(wrist - head);
       capsule(s, origin(ulna), distal_ulna, kShaftRadius, kBoneColour);
     }
-    capsule(s, head, wrist, kShaftRadius, kBoneColour);
-    const Vec3 com = d.world_T_body[hand] * m.bodies[hand].centre_of_mass;
-    capsule(s, wrist, wrist + 1.6 * (com - wrist), 1.6 * kShaftRadius, kBoneColour);
+    if (!has_mesh(radius)) capsule(s, head, wrist, kShaftRadius, kBoneColour);
   }
+  if (hand >= 0 && !has_mesh(hand)) add_hand(doc, bones, s);
 
-  if (st.enabled && doc.settings.show_thorax) {
+  if (st.enabled && doc.settings.show_thorax && !has_mesh(st.thorax.body)) {
     const Transform& w = d.world_T_body[st.thorax.body];
     s.solids.push_back({Shape::sphere, to_matrix(w.rotation, w * st.thorax.centre, st.thorax.radii),
                         kThoraxColour});
@@ -105,28 +147,50 @@ void add_frames(const Document& doc, Scene& s) {
 void add_obstacles(const Document& doc, Scene& s) {
   const Model& m = doc.model;
   for (std::size_t i = 0; i < m.obstacles.size(); ++i) {
-    if (!doc.settings.obstacle_visible[i] || i >= doc.data.world_T_obstacle.size()) continue;
+    if (!doc.settings.show_obstacles || !doc.settings.obstacle_visible[i] || i >= doc.data.world_T_obstacle.size()) continue;
     const Obstacle& o = m.obstacles[i];
     const Transform& w = doc.data.world_T_obstacle[i];
     if (o.shape == ObstacleShape::sphere) {
-      sphere(s, w.translation, o.radius, kObstacleColour);
+      s.wire_solids.push_back({Shape::sphere, to_matrix(w.rotation, w.translation, Vec3::Constant(o.radius)), kObstacleColour});
     } else {
       const Vec3 half = w.rotation.col(2) * (o.length / 2);
-      rod(s, w.translation - half, w.translation + half, o.radius, kObstacleColour);
+      s.wire_solids.push_back({Shape::cylinder, to_matrix(w.rotation, w.translation - half, Vec3(o.radius, o.radius, o.length)),
+                               kObstacleColour});
     }
   }
 }
 
-void add_lines(const Document& doc, Scene& s) {
+void add_lines(const Document& doc, const SceneOptions& o, Scene& s) {
+  const Model& m = doc.model;
+  const int nl = int(m.lines.size());
+  s.line_values = Eigen::VectorXd::Zero(nl);
+  const bool per_coordinate = o.colouring != LineColouring::activation && o.coordinate >= 0 &&
+                              o.coordinate < int(m.coordinates.size());
+  if (o.colouring == LineColouring::activation) {
+    s.values_known = doc.solve.status == SolveStatus::optimal && doc.solve.activation.size() == nl;
+    if (s.values_known) s.line_values = doc.solve.activation;
+    s.value_scale = 1;
+  } else if (per_coordinate) {
+    const Eigen::MatrixXd& all = o.colouring == LineColouring::moment_arm ? doc.data.moment_arms : doc.data.max_torques;
+    s.values_known = all.rows() == Eigen::Index(m.coordinates.size()) && all.cols() == nl;
+    if (s.values_known) s.line_values = all.row(o.coordinate).transpose();
+    double largest = 0;
+    for (int i = 0; i < nl; ++i)
+      if (doc.settings.line_visible[i]) largest = std::max(largest, std::abs(s.line_values[i]));
+    s.value_scale = std::max(largest, o.colouring == LineColouring::moment_arm ? 1e-3 : 1e-2);
+  }
   std::vector<Vec3> pts;
-  for (std::size_t i = 0; i < doc.model.lines.size(); ++i) {
+  for (int i = 0; i < nl; ++i) {
     if (!doc.settings.line_visible[i]) continue;
-    // Without a solution there are no activations to show: grey, not the blue of zero.
-    const bool solved = doc.solve.status == SolveStatus::optimal && doc.solve.activation.size() > Eigen::Index(i);
-    const Eigen::Vector4f c = solved ? activation_colour(doc.solve.activation[i]) : kUnsolvedLineColour;
-    line_path(doc.model, doc.data, static_cast<int>(i), pts);
-    for (std::size_t k = 0; k + 1 < pts.size(); ++k) rod(s, pts[k], pts[k + 1], kLineRadius, c);
-    for (std::size_t k = 1; k + 1 < pts.size(); ++k) sphere(s, pts[k], kLineRadius, c);
+    // Without values there is nothing to show: grey, not the colour of zero.
+    Eigen::Vector4f c = kUnsolvedLineColour;
+    if (s.values_known)
+      c = o.colouring == LineColouring::activation ? activation_colour(s.line_values[i]) : signed_colour(s.line_values[i] / s.value_scale);
+    const int muscle = m.lines[i].muscle;
+    double radius = tube_radius(muscle >= 0 ? m.muscles[muscle].pcsa * m.lines[i].pcsa_fraction : 0.0);
+    if (i == o.selected_line) c = kSelectedLineColour, radius = std::max(1.5 * radius, kMinTubeRadius * 3);
+    line_path(m, doc.data, i, pts);
+    append_tube(s.tubes, pts, radius, c, i);
   }
 }
 
@@ -145,15 +209,36 @@ Eigen::Vector4f activation_colour(double a) {
   return {c.x(), c.y(), c.z(), 1.0f};
 }
 
-Scene build_scene(const Document& doc) {
+Eigen::Vector4f signed_colour(double v) {
+  const Eigen::Vector3f zero(0.78f, 0.78f, 0.76f), negative(0.20f, 0.40f, 1.00f), positive(0.95f, 0.25f, 0.12f);
+  const float t = static_cast<float>(std::clamp(v, -1.0, 1.0));
+  const Eigen::Vector3f c = t < 0 ? zero + (-t) * (negative - zero) : zero + t * (positive - zero);
+  return {c.x(), c.y(), c.z(), 1.0f};
+}
+
+const char* line_colouring_name(LineColouring c) {
+  switch (c) {
+    case LineColouring::activation: return "activation";
+    case LineColouring::moment_arm: return "moment arm";
+    case LineColouring::max_torque: return "max torque";
+  }
+  return "?";
+}
+
+Scene build_scene(const Document& doc, const SceneOptions& options) {
   Scene s;
-  add_bones(doc, s);
+  add_bones(doc, options.bones, s);
   const std::size_t n_bone_solids = s.solids.size();
   if (doc.settings.show_frames) add_frames(doc, s);
-  add_lines(doc, s);
+  add_lines(doc, options, s);
   add_obstacles(doc, s);
   for (std::size_t i = 0; i < n_bone_solids; ++i)
     s.bounds.extend(s.solids[i].world_T_shape.block<3, 1>(0, 3).cast<double>());
+  for (const MeshInstance& b : s.bones) {
+    const Eigen::AlignedBox3f box = options.bones->meshes[b.mesh].bounds();
+    for (int k = 0; k < 8; ++k)
+      s.bounds.extend((b.world_T_mesh * box.corner(Eigen::AlignedBox3f::CornerType(k)).homogeneous()).head<3>().cast<double>());
+  }
   const auto& st = doc.model.scapulothoracic;
   if (st.enabled) {
     const Vec3 c = doc.data.world_T_body[st.thorax.body] * st.thorax.centre;

@@ -1,12 +1,14 @@
 #pragma once
-// The scene: a list of plain drawable values made from the document, rebuilt when the
-// document's version changes. The renderer draws it; nothing here knows OpenGL.
+// The scene: plain drawable values made from the document, rebuilt when the document's
+// version or the view options change. The renderer draws it; nothing here knows OpenGL.
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "bone_mesh.hpp"
 #include "document.hpp"
+#include "tubes.hpp"
 
 namespace sinew::studio {
 
@@ -20,25 +22,71 @@ struct Solid {
   Eigen::Vector4f colour = Eigen::Vector4f::Ones();             // RGBA, A < 1 is translucent
 };
 
+// Bone meshes of a model, in its body frames, loaded once (bone_meshes.cpp).
+struct BoneMeshSet {
+  std::vector<TriangleMesh> meshes;
+  std::vector<int> body_mesh;          // [n_bodies] index into meshes, or -1: generated shapes
+  // The hand's generated shape, in the hand frame: palm normal (out of the palm) and the
+  // direction across the palm towards the thumb, from the model's neutral posture.
+  Vec3 palm_normal = Vec3::UnitX(), thumb_side = -Vec3::UnitZ();
+  bool has(int body) const { return body >= 0 && body < int(body_mesh.size()) && body_mesh[body] >= 0; }
+};
+
+struct MeshInstance {
+  int mesh = 0;                                                  // BoneMeshSet::meshes
+  Eigen::Matrix4f world_T_mesh = Eigen::Matrix4f::Identity();
+  Eigen::Vector4f colour = Eigen::Vector4f::Ones();
+};
+
+// What the tubes' colour shows.
+enum class LineColouring { activation, moment_arm, max_torque };
+inline constexpr int kLineColouringCount = 3;
+const char* line_colouring_name(LineColouring c);
+
+// How the scene is drawn (the app's view state, not part of the document).
+struct SceneOptions {
+  const BoneMeshSet* bones = nullptr;  // null: generated shapes only
+  LineColouring colouring = LineColouring::activation;
+  int coordinate = 0;                  // moment arm / max torque about this coordinate
+  int selected_line = -1;              // drawn highlighted
+  bool operator==(const SceneOptions&) const = default;
+};
+
 struct Scene {
-  std::vector<Solid> solids;
-  Eigen::AlignedBox3d bounds;  // m, world: what the default view frames
+  std::vector<Solid> solids;           // opaque or translucent shaded shapes
+  std::vector<Solid> wire_solids;      // obstacles, drawn as wireframes
+  std::vector<MeshInstance> bones;
+  TubeBatch tubes;                     // every visible line, one batch
+  // Per line, what its colour shows (activation 0..1, m, N·m); `values_known` false when
+  // there is nothing to show (no activation solution); `value_scale` is the legend's end.
+  Eigen::VectorXd line_values;
+  bool values_known = false;
+  double value_scale = 1;
+  Eigen::AlignedBox3d bounds;          // m, world: what the default view frames
 };
 
 // Colours, shared with the tests that look for them in screenshots.
 inline const Eigen::Vector4f kBoneColour(0.90f, 0.85f, 0.72f, 1.0f);
 inline const Eigen::Vector4f kThoraxColour(0.85f, 0.78f, 0.70f, 0.30f);
-inline const Eigen::Vector4f kObstacleColour(0.35f, 0.65f, 0.95f, 0.35f);
+inline const Eigen::Vector4f kObstacleColour(0.35f, 0.65f, 0.95f, 1.0f);
+inline const Eigen::Vector4f kSelectedLineColour(1.0f, 0.95f, 0.35f, 1.0f);
 inline const Eigen::Vector3f kBackgroundColour(0.16f, 0.17f, 0.20f);
 
 inline const Eigen::Vector4f kUnsolvedLineColour(0.42f, 0.44f, 0.50f, 1.0f);  // no activations known
 
 // Activation 0 → blue, 1 → red (SPEC §5), through cyan, green and orange.
 Eigen::Vector4f activation_colour(double a);
+// A signed value over its scale, -1 → blue, 0 → grey, +1 → red.
+Eigen::Vector4f signed_colour(double v);
 
-Scene build_scene(const Document& doc);
+Scene build_scene(const Document& doc, const SceneOptions& options = {});
 
 // The points a line is drawn through, origin to insertion, along its wrapped path.
 void line_path(const Model& model, const Data& data, int line, std::vector<Vec3>& out);
+
+// The bone meshes for `model`: sinew's default model gets the DAS4 bones in
+// SINEW_STUDIO_ASSETS/bones; an .osim model gets the .vtp geometry files found next to it
+// (or in its Geometry/ folder); bodies without a mesh keep the generated shapes.
+BoneMeshSet load_bone_meshes(const Model& model, const std::string& assets_dir);
 
 }  // namespace sinew::studio

@@ -67,8 +67,8 @@ Layout layout_rows(const std::vector<ChartRow>& rows) {
   return L;
 }
 
-// Muscle stripes, labels and the hovered row (or -1).
-int draw_rows(const std::vector<ChartRow>& rows, const Layout& L) {
+// Muscle stripes, labels and the hovered row (or -1); the selected line's row is marked.
+int draw_rows(const std::vector<ChartRow>& rows, const Layout& L, int selected_line) {
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   int hovered = -1;
@@ -76,6 +76,10 @@ int draw_rows(const std::vector<ChartRow>& rows, const Layout& L) {
     const ChartRow& r = rows[i];
     const float y = L.y[i];
     if (r.group % 2 == 0) dl->AddRectFilled({L.top.x, y}, {L.top.x + L.width, y + kRowHeight}, IM_COL32(255, 255, 255, 14));
+    if (r.line == selected_line) {
+      dl->AddRectFilled({L.top.x, y}, {L.top.x + L.width, y + kRowHeight}, IM_COL32(255, 240, 90, 45));
+      dl->AddRect({L.top.x, y}, {L.top.x + L.width, y + kRowHeight}, IM_COL32(255, 240, 90, 200));
+    }
     const float indent = r.first_of_muscle ? 0 : kIndent;
     dl->PushClipRect({L.top.x, y}, {L.bars_x - 4, y + kRowHeight}, true);
     dl->AddText({L.top.x + indent, y + (kRowHeight - ImGui::GetFontSize()) / 2}, kText, r.label.c_str());
@@ -96,13 +100,13 @@ std::string number(const char* fmt, double v) {
 }
 
 // Signed values per row and series: zero in the middle, ±scale at the ends.
-void signed_chart(const Document& doc, const std::vector<Series>& series, const Eigen::MatrixXd& values,
-                  double scale, const char* unit, double unit_factor) {
+int signed_chart(const Document& doc, const std::vector<Series>& series, const Eigen::MatrixXd& values,
+                 double scale, const char* unit, double unit_factor, int selected_line) {
   const Model& m = doc.model;
   const std::vector<ChartRow> rows = chart_rows(m);
   const Layout L = layout_rows(rows);
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  const int hovered = draw_rows(rows, L);
+  const int hovered = draw_rows(rows, L, selected_line);
   const float x0 = L.bars_x + L.bars_w / 2, half = L.bars_w / 2;
   for (float f : {-0.5f, 0.5f}) dl->AddLine({x0 + f * half, L.top.y}, {x0 + f * half, L.bottom}, kFaint);
   const float stack = float(series.size()) * kSeriesBar;
@@ -131,8 +135,11 @@ void signed_chart(const Document& doc, const std::vector<Series>& series, const 
     for (std::size_t s = 0; s < series.size(); ++s)
       ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(series[s].colour), "%-6s %9.3g %s",
                          m.coordinates[series[s].coordinate].name.c_str(), values(s, line) * unit_factor, unit);
+    ImGui::TextDisabled("click: select");
     ImGui::EndTooltip();
+    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return line;
   }
+  return -1;
 }
 
 }  // namespace
@@ -155,11 +162,11 @@ void draw_activation_legend(ImDrawList* dl, ImVec2 at, float width, float height
   }
 }
 
-void draw_chart(const Document& doc, ChartKind kind, int joint) {
+int draw_chart(const Document& doc, ChartKind kind, int joint, int selected_line) {
   const Model& m = doc.model;
   if (m.lines.empty()) {
     ImGui::TextWrapped("The model has no action lines: nothing to chart.");
-    return;
+    return -1;
   }
   const int nl = int(m.lines.size());
   if (kind == ChartKind::activations) {
@@ -176,12 +183,12 @@ void draw_chart(const Document& doc, ChartKind kind, int joint) {
         ImGui::TextWrapped("No activations: %s.", solve_status_name(sol.status));
       }
       ImGui::PopStyleColor();
-      return;
+      return -1;
     }
     const std::vector<ChartRow> rows = chart_rows(m);
     const Layout L = layout_rows(rows);
     ImDrawList* dl = ImGui::GetWindowDrawList();
-    const int hovered = draw_rows(rows, L);
+    const int hovered = draw_rows(rows, L, selected_line);
     for (float f : {0.25f, 0.5f, 0.75f}) dl->AddLine({L.bars_x + f * L.bars_w, L.top.y}, {L.bars_x + f * L.bars_w, L.bottom}, kFaint);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const double a = sol.activation[rows[i].line];
@@ -205,11 +212,13 @@ void draw_chart(const Document& doc, ChartKind kind, int joint) {
       ImGui::TextUnformatted(m.lines[line].name.c_str());
       ImGui::Text("activation %.3f, force %.0f N of %.0f N", sol.activation[line],
                   sol.activation[line] * m.max_force(line), m.max_force(line));
+      ImGui::TextDisabled("click: select");
       ImGui::EndTooltip();
+      if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) return line;
     }
-    return;
+    return -1;
   }
-  if (joint < 0 || joint >= int(m.joints.size())) return;
+  if (joint < 0 || joint >= int(m.joints.size())) return -1;
   const Joint& j = m.joints[joint];
   std::vector<Series> series;
   for (int c = j.first_coordinate; c < j.first_coordinate + j.coordinate_count; ++c)
@@ -220,8 +229,8 @@ void draw_chart(const Document& doc, ChartKind kind, int joint) {
   for (int s = 0; s < int(series.size()); ++s) v.row(s) = all.row(series[s].coordinate);
   // The scale follows the largest bar, so the chart stays readable at any posture.
   const double scale = std::max(v.cwiseAbs().maxCoeff(), kind == ChartKind::moment_arms ? 1e-3 : 1e-2);
-  if (kind == ChartKind::moment_arms) signed_chart(doc, series, v, scale, "cm", 100.0);
-  else signed_chart(doc, series, v, scale, "N·m", 1.0);
+  if (kind == ChartKind::moment_arms) return signed_chart(doc, series, v, scale, "cm", 100.0, selected_line);
+  return signed_chart(doc, series, v, scale, "N·m", 1.0, selected_line);
 }
 
 }  // namespace sinew::studio

@@ -11,8 +11,9 @@ namespace sinew::studio {
 enum class ChartKind { moment_arms, max_torques, activations };
 
 // Draws the chart of `kind` for joint `joint` (ignored for activations) into the current
-// ImGui window, filling the available width.
-void draw_chart(const Document& doc, ChartKind kind, int joint);
+// ImGui window, filling the available width. The row of `selected_line` is marked; a click on
+// a row returns its line (else -1).
+int draw_chart(const Document& doc, ChartKind kind, int joint, int selected_line = -1);
 
 // The activation colour scale, 0 to 1 left to right, with ticks under it.
 void draw_activation_legend(ImDrawList* dl, ImVec2 at, float width, float height);

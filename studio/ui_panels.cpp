@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <imgui.h>
@@ -51,6 +52,24 @@ void view_section(Editor& editor, PanelState& st) {
   }
   ImGui::SameLine();
   if (ImGui::SmallButton("Reset")) st.reset_view = true;
+  const Model& m = editor.document().model;
+  ImGui::SetNextItemWidth(110);
+  if (ImGui::BeginCombo("colour", line_colouring_name(st.colouring))) {
+    for (int k = 0; k < kLineColouringCount; ++k)
+      if (ImGui::Selectable(line_colouring_name(LineColouring(k)), int(st.colouring) == k)) st.colouring = LineColouring(k);
+    ImGui::EndCombo();
+  }
+  if (st.colouring != LineColouring::activation && !m.coordinates.empty()) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(90);
+    st.colour_coordinate = std::clamp(st.colour_coordinate, 0, int(m.coordinates.size()) - 1);
+    if (ImGui::BeginCombo("about", m.coordinates[st.colour_coordinate].name.c_str())) {
+      for (int c = 0; c < int(m.coordinates.size()); ++c)
+        if (m.coordinates[c].driver == CoordinateDriver::user && ImGui::Selectable(m.coordinates[c].name.c_str(), c == st.colour_coordinate))
+          st.colour_coordinate = c;
+      ImGui::EndCombo();
+    }
+  }
 }
 
 void posture_section(Editor& editor) {
@@ -174,10 +193,12 @@ void settings_section(Editor& editor) {
     const bool changed = ImGui::SliderFloat("sigma_max kPa", &s, 100.f, 1500.f, "%.0f");
     live(editor, "max stress", changed, [&] { editor.set_max_stress(s * 1e3); });
   }
-  bool frames = doc.settings.show_frames, thorax = doc.settings.show_thorax;
+  bool frames = doc.settings.show_frames, thorax = doc.settings.show_thorax, obstacles = doc.settings.show_obstacles;
   if (ImGui::Checkbox("joint frames", &frames)) editor.set_show_frames(frames);
   ImGui::SameLine();
-  if (ImGui::Checkbox("thorax surface", &thorax)) editor.set_show_thorax(thorax);
+  if (ImGui::Checkbox("thorax", &thorax)) editor.set_show_thorax(thorax);
+  ImGui::SameLine();
+  if (ImGui::Checkbox("obstacles", &obstacles)) editor.set_show_obstacles(obstacles);
   if (ImGui::TreeNode("constrained axes")) {
     for (int i = 0; i < int(m.coordinates.size()); ++i) {
       if (m.coordinates[i].driver != CoordinateDriver::user) continue;
@@ -253,7 +274,8 @@ void draw_charts(const Editor& editor, PanelState& st, int window_width, int win
           ImGui::TextDisabled("activation per line, 0..1");
         }
         ImGui::BeginChild("chart");
-        draw_chart(doc, ChartKind(k), st.chart_joint);
+        if (const int clicked = draw_chart(doc, ChartKind(k), st.chart_joint, st.selected_line); clicked >= 0)
+          st.selected_line = clicked == st.selected_line ? -1 : clicked;
         ImGui::EndChild();
         ImGui::EndTabItem();
       }
@@ -264,17 +286,116 @@ void draw_charts(const Editor& editor, PanelState& st, int window_width, int win
   ImGui::End();
 }
 
-void draw_view_legend(const Document& doc, const Viewport& view) {
+void draw_view_legend(const Document& doc, const Scene& scene, const PanelState& st, const Viewport& view) {
   constexpr float kWidth = 170, kHeight = 8, kMargin = 14;  // px
   if (std::none_of(doc.settings.line_visible.begin(), doc.settings.line_visible.end(), [](bool v) { return v; })) return;
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const float x = float(view.x) + kMargin, y = float(view.y + view.height) - kMargin - kHeight - ImGui::GetFontSize() - 3;
   const float title_y = y - ImGui::GetFontSize() - 3;
-  if (doc.solve.status == SolveStatus::optimal) {
-    dl->AddText({x, title_y}, IM_COL32(225, 225, 225, 255), "line colour: activation");
+  const ImU32 text = IM_COL32(225, 225, 225, 255);
+  if (!scene.values_known) {
+    dl->AddText({x, title_y + ImGui::GetFontSize()}, IM_COL32(255, 140, 115, 255),
+                st.colouring == LineColouring::activation ? "grey tubes: no activations (no solution)" : "grey tubes: no values");
+    return;
+  }
+  if (st.colouring == LineColouring::activation) {
+    dl->AddText({x, title_y}, text, "tube colour: activation");
     draw_activation_legend(dl, {x, y}, kWidth, kHeight);
-  } else {
-    dl->AddText({x, title_y + ImGui::GetFontSize()}, IM_COL32(255, 140, 115, 255), "grey lines: no activations (no solution)");
+    return;
+  }
+  // Signed values: -scale blue, 0 grey, +scale red.
+  const bool arm = st.colouring == LineColouring::moment_arm;
+  const double factor = arm ? 100.0 : 1.0;
+  const char* unit = arm ? "cm" : "N·m";
+  char title[96];
+  std::snprintf(title, sizeof title, "tube colour: %s about %s", line_colouring_name(st.colouring),
+                doc.model.coordinates[std::clamp(st.colour_coordinate, 0, int(doc.model.coordinates.size()) - 1)].name.c_str());
+  dl->AddText({x, title_y}, text, title);
+  constexpr int kSteps = 32;
+  const auto u32 = [](const Eigen::Vector4f& c) { return ImGui::ColorConvertFloat4ToU32(ImVec4(c.x(), c.y(), c.z(), 1)); };
+  for (int k = 0; k < kSteps; ++k) {
+    const float a = x + kWidth * k / kSteps, b = x + kWidth * (k + 1) / kSteps;
+    const Eigen::Vector4f ca = signed_colour(2.0 * k / kSteps - 1), cb = signed_colour(2.0 * (k + 1) / kSteps - 1);
+    dl->AddRectFilledMultiColor({a, y}, {b, y + kHeight}, u32(ca), u32(cb), u32(cb), u32(ca));
+  }
+  for (int k = -1; k <= 1; ++k) {
+    char t[32];
+    if (k == 0) std::snprintf(t, sizeof t, "0 %s", unit);
+    else std::snprintf(t, sizeof t, "%.3g", k * scene.value_scale * factor);
+    const float w = ImGui::CalcTextSize(t).x, tx = x + kWidth * (k + 1) / 2;
+    dl->AddText({std::clamp(tx - w / 2, x - 2, x + kWidth - w + 2), y + kHeight + 3}, text, t);
+  }
+}
+
+void draw_hover(const Document& doc, const Scene& scene, const PanelState& st) {
+  const int i = st.hovered_line;
+  if (i < 0 || i >= int(doc.model.lines.size())) return;
+  ImGui::BeginTooltip();
+  ImGui::TextUnformatted(doc.model.lines[i].name.c_str());
+  if (scene.values_known && i < scene.line_values.size()) {
+    if (st.colouring == LineColouring::activation) ImGui::Text("activation %.3f", scene.line_values[i]);
+    else if (st.colouring == LineColouring::moment_arm) ImGui::Text("moment arm %.2f cm", scene.line_values[i] * 100);
+    else ImGui::Text("max torque %.2f N·m", scene.line_values[i]);
+  }
+  ImGui::TextDisabled("click: select");
+  ImGui::EndTooltip();
+}
+
+void draw_selection(const Document& doc, PanelState& st, const Viewport& view) {
+  const Model& m = doc.model;
+  const int i = st.selected_line;
+  if (i < 0 || i >= int(m.lines.size())) return;
+  ImGui::SetNextWindowPos({float(view.x) + 10, float(view.y) + 10});
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  bool open = true;
+  ImGui::Begin("selected line", &open, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_AlwaysAutoResize |
+                                           ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings);
+  const ActionLine& line = m.lines[i];
+  ImGui::TextColored(ImVec4(kSelectedLineColour.x(), kSelectedLineColour.y(), kSelectedLineColour.z(), 1), "%s", line.name.c_str());
+  const double fmax = m.max_force(i);
+  if (line.muscle >= 0) ImGui::Text("muscle %s, PCSA %.2f cm2 x %.2f", m.muscles[line.muscle].name.c_str(), m.muscles[line.muscle].pcsa * 1e4, line.pcsa_fraction);
+  if (i < int(doc.data.lines.size())) ImGui::Text("length %.1f cm", doc.data.lines[i].length * 100);
+  const bool solved = doc.solve.status == SolveStatus::optimal && i < doc.solve.activation.size();
+  if (solved) ImGui::Text("activation %.3f, force %.0f N of %.0f N", doc.solve.activation[i], doc.solve.activation[i] * fmax, fmax);
+  else ImGui::Text("force: no solution (F_max %.0f N)", fmax);
+  if (ImGui::BeginTable("arms", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("axis");
+    ImGui::TableSetupColumn("moment arm, cm");
+    ImGui::TableSetupColumn("max torque, N·m");
+    ImGui::TableHeadersRow();
+    for (int c = 0; c < int(m.coordinates.size()); ++c) {
+      if (m.coordinates[c].driver != CoordinateDriver::user || c >= doc.data.moment_arms.rows()) continue;
+      const double arm = doc.data.moment_arms(c, i);
+      if (std::abs(arm) < 1e-6) continue;  // a joint the line does not cross
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(m.coordinates[c].name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%+7.2f", arm * 100);
+      ImGui::TableNextColumn();
+      ImGui::Text("%+8.2f", doc.data.max_torques(c, i));
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+  if (!open) st.selected_line = -1;
+}
+
+void draw_orientation(const Camera& camera, const Viewport& view) {
+  constexpr float kLength = 30, kMargin = 80;  // px
+  ImDrawList* dl = ImGui::GetBackgroundDrawList();
+  const ImVec2 c(float(view.x + view.width) - kMargin, float(view.y + view.height) - kMargin);
+  const Eigen::Matrix4d v = camera.view();
+  // World axes seen from the camera; the right arm's frame: x lateral, y up, z posterior.
+  const struct { Eigen::Vector3d axis; const char* label; ImU32 colour; } axes[] = {
+      {Eigen::Vector3d::UnitX(), "lateral", IM_COL32(235, 70, 70, 255)},
+      {Eigen::Vector3d::UnitY(), "up", IM_COL32(70, 205, 90, 255)},
+      {-Eigen::Vector3d::UnitZ(), "anterior", IM_COL32(80, 130, 255, 255)}};
+  for (const auto& a : axes) {
+    const Eigen::Vector3d s = v.block<3, 3>(0, 0) * a.axis;
+    const ImVec2 tip(c.x + float(s.x()) * kLength, c.y - float(s.y()) * kLength);
+    dl->AddLine(c, tip, a.colour, 2.0f);
+    dl->AddText({tip.x + 2, tip.y - ImGui::GetFontSize() / 2}, a.colour, a.label);
   }
 }
 

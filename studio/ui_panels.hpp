@@ -3,6 +3,7 @@
 // right. They read the document and change it only through Editor actions.
 #include "camera.hpp"
 #include "editor.hpp"
+#include "scene.hpp"
 #include "ui_charts.hpp"
 
 namespace sinew::studio {
@@ -15,11 +16,21 @@ struct PanelState {
   double engine_seconds_smoothed = 0;
   bool reset_view = false;    // set by the panel, handled by the app
   int preset = -1;            // PresetView, or -1
+  LineColouring colouring = LineColouring::activation;
+  int colour_coordinate = 0;  // moment arm / max torque colouring: about this coordinate
+  int selected_line = -1;     // picked in the view or a chart; -1: none
+  int hovered_line = -1;      // under the mouse in the 3D view
 };
 
 void draw_controls(Editor& editor, PanelState& state, int window_height);
 void draw_charts(const Editor& editor, PanelState& state, int window_width, int window_height);
 // The line colours' key, in the bottom-left corner of the 3D view.
-void draw_view_legend(const Document& doc, const Viewport& view);
+void draw_view_legend(const Document& doc, const Scene& scene, const PanelState& state, const Viewport& view);
+// The selected line's numbers, in the top-left corner of the 3D view (a close button).
+void draw_selection(const Document& doc, PanelState& state, const Viewport& view);
+// The hovered line's name and value, beside the mouse.
+void draw_hover(const Document& doc, const Scene& scene, const PanelState& state);
+// Which way is up, lateral and anterior, in the bottom-right corner of the 3D view.
+void draw_orientation(const Camera& camera, const Viewport& view);
 
 }  // namespace sinew::studio

@@ -14,6 +14,7 @@
 #include "camera.hpp"
 #include "document.hpp"
 #include "scenario.hpp"
+#include "scene.hpp"
 #include "sinew/evaluate.hpp"
 #include "sinew/model/load_model.hpp"
 
@@ -121,6 +122,57 @@ TEST(App, ScriptedWWithLeftDragRaisesGHz) {
   EXPECT_NEAR(doc.posture[doc.model.coordinate_index("GH.z")], 30 * kDeg, 1e-6);
   EXPECT_NEAR(doc.posture[doc.model.coordinate_index("GH.x")], 0.0, 1e-9);
   EXPECT_NEAR(doc.posture[doc.model.coordinate_index("UH")], 0.0, 1e-9);
+  fs::remove_all(dir);
+}
+
+// Seen from the right side, the lateral deltoid lies over the arm: a plain click on its middle
+// selects the tube there, which is then drawn in the highlight colour (it was not before).
+TEST(App, AClickOnATubeSelectsIt) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  const fs::path dir = work_dir();
+  const char* scenario = R"(sinew_scenario: 1
+posture: {GH.z: 30}
+show_frames: false
+view: {target: [0.2, -0.12, 0.0], distance: 0.7, yaw: 90, pitch: 0}
+)";
+  write(dir / "side.yaml", scenario);
+  Document doc = make_document(load_default_model());
+  Camera cam;
+  load_scenario_text(scenario, "scenario", doc, &cam);
+  for (std::size_t i = 0; i < doc.model.coordinates.size(); ++i)
+    if (doc.model.coordinates[i].driver == CoordinateDriver::user) doc.data.q[i] = doc.posture[i];
+  evaluate(doc.model, doc.data);
+  std::vector<Vec3> path;
+  line_path(doc.model, doc.data, doc.model.line_index("deltoid_lateral"), path);
+  ASSERT_GE(path.size(), 2u);
+  // The point of the path halfway along its length, in pixels.
+  double total = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) total += (path[k] - path[k - 1]).norm();
+  Vec3 middle = path.front();
+  double run = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double step = (path[k] - path[k - 1]).norm();
+    if (run + step >= total / 2) { middle = path[k - 1] + (total / 2 - run) / step * (path[k] - path[k - 1]); break; }
+    run += step;
+  }
+  Eigen::Vector3d px;
+  ASSERT_TRUE(cam.project(middle, {0, 0, 1280, 720}, px));
+  const int x = int(px.x()), y = int(px.y());
+  write(dir / "click.txt", "mouse move " + std::to_string(x) + " " + std::to_string(y) + "\nmouse down left\nmouse up left\n");
+  ASSERT_EQ(run_studio("--no-panels --scenario " + (dir / "side.yaml").string() + " --screenshot " + (dir / "before.png").string()), 0);
+  ASSERT_EQ(run_studio("--no-panels --scenario " + (dir / "side.yaml").string() + " --script " + (dir / "click.txt").string() +
+                       " --screenshot " + (dir / "after.png").string()), 0);
+  const auto highlighted = [&](const Image& img) {
+    int n = 0;  // yellow pixels (kSelectedLineColour, shaded) in a 5 x 5 box
+    for (int v = y - 2; v <= y + 2; ++v)
+      for (int u = x - 2; u <= x + 2; ++u) {
+        const unsigned char* p = &img.rgb[(std::size_t(v) * img.w + u) * 3];
+        n += p[0] > 150 && p[1] > 140 && p[2] < 0.6 * p[1];
+      }
+    return n;
+  };
+  EXPECT_EQ(highlighted(Image(dir / "before.png")), 0);
+  EXPECT_GT(highlighted(Image(dir / "after.png")), 12) << "at pixel " << x << ", " << y;
   fs::remove_all(dir);
 }
 
