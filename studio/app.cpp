@@ -149,10 +149,14 @@ void on_scroll(GLFWwindow* w, double, double dy) {
 Camera home_camera(const Scene& scene, const Viewport& vp) {
   Camera c;
   c.target = scene.bounds.center();
-  const double radius = 0.5 * scene.bounds.diagonal().norm();
+  // Upright, from the front and a little to the right (the arm's side) and above: far enough
+  // that the model's height and breadth fit the view, plus half its depth.
+  const Eigen::Vector3d size = scene.bounds.sizes();
   const double aspect = double(vp.width) / std::max(vp.height, 1);
-  const double half_fov = std::min(c.fov_y / 2, std::atan(std::tan(c.fov_y / 2) * aspect));
-  c.distance = 1.05 * radius / std::sin(half_fov);
+  const double tan_y = std::tan(c.fov_y / 2), tan_x = tan_y * aspect;
+  const double breadth = std::hypot(size.x(), size.z());
+  constexpr double kMargin = 1.3;  // perspective: the near parts of the model look bigger
+  c.distance = kMargin * std::max(size.y() / 2 / tan_y, breadth / 2 / tan_x) + size.z() / 2;
   c.yaw = 0.45;
   c.pitch = 0.15;
   return c;
@@ -217,6 +221,7 @@ int run_app(const AppOptions& o) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
   ImGui::StyleColorsDark();
+  ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque panels: no blending over 60 % of the window
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   app.renderer = std::make_unique<Renderer>();
@@ -241,6 +246,13 @@ int run_app(const AppOptions& o) {
   auto last = std::chrono::steady_clock::now();
   const auto start = last;
   std::vector<double> engine_times;
+  // Measuring: where each frame's time goes (s): scene build, 3D drawing (to glFinish), the
+  // panels (ImGui, to glFinish), and the swap.
+  std::vector<double> scene_times, draw_times, panel_times, swap_times;
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const bool measuring = o.measure_frames > 0;
   int exit_code = 0;
   while (!glfwWindowShouldClose(window)) {
     glfwPollEvents();
@@ -253,7 +265,9 @@ int run_app(const AppOptions& o) {
     const SceneOptions options{&app.bones, app.panels.colouring, app.panels.colour_coordinate, app.panels.selected_line};
     if (app.scene_version != doc.version || app.scene_view_version != doc.view_version || !(options == app.scene_options)) {
       app.scene_options = options;
+      const auto t0 = std::chrono::steady_clock::now();
       app.scene = build_scene(doc, options);
+      if (measuring) scene_times.push_back(seconds_since(t0));
       app.scene_version = doc.version;
       app.scene_view_version = doc.view_version;
     }
@@ -283,10 +297,13 @@ int run_app(const AppOptions& o) {
     draw_orientation(app.camera, app.viewport());
     if (!ImGui::GetIO().WantCaptureMouse) draw_hover(doc, app.scene, app.panels);
     ImGui::Render();
+    auto t_draw = std::chrono::steady_clock::now();
     app.renderer->draw(app.scene, app.camera, app.viewport(), app.width, app.height);
+    if (measuring) glFinish(), draw_times.push_back(seconds_since(t_draw)), t_draw = std::chrono::steady_clock::now();
     // Hover for the next frame's tooltip, from this frame's depth (skipped while dragging).
     if (app.pointer_moved && !ImGui::GetIO().WantCaptureMouse && !ImGui::IsAnyMouseDown()) app.panels.hovered_line = hovered_line(app);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (measuring) glFinish(), panel_times.push_back(seconds_since(t_draw));
     ++frame;
 
     const bool script_done = next_event >= script.size();
@@ -301,7 +318,9 @@ int run_app(const AppOptions& o) {
     if (!o.script_file.empty() && o.screenshot_file.empty() && o.measure_frames == 0 && script_done &&
         frame >= kSettleFrames + 1)
       break;
+    const auto t_swap = std::chrono::steady_clock::now();
     glfwSwapBuffers(window);
+    if (measuring) swap_times.push_back(seconds_since(t_swap));
   }
   if (o.measure_frames > 0) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -311,6 +330,13 @@ int run_app(const AppOptions& o) {
                 frame, app.width, app.height, samples, app.scene.solids.size(), app.scene.bones.size(),
                 app.scene.tubes.indices.size() / 3, app.renderer->draw_calls(), seconds, frame / seconds,
                 engine_times.empty() ? 0.0 : engine_times[engine_times.size() / 2] * 1e6);
+    const auto median_ms = [](std::vector<double> v) {
+      if (v.empty()) return 0.0;
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      return v[v.size() / 2] * 1e3;
+    };
+    std::printf("median ms per frame: scene build %.2f, 3D draw %.2f, panels %.2f, swap %.2f\n", median_ms(scene_times),
+                median_ms(draw_times), median_ms(panel_times), median_ms(swap_times));
   }
   if (!o.save_scenario_file.empty()) save_scenario(o.save_scenario_file, app.editor.document(), &app.camera);
 

@@ -12,11 +12,11 @@ namespace sinew::studio {
 
 namespace {
 
-constexpr int kSegments = 28;   // around a sphere or cylinder
-constexpr int kRings = 16;      // pole to pole on a sphere
+constexpr int kSegments = 18;   // around a sphere or cylinder (joints, the hand: smooth enough lit)
+constexpr int kRings = 10;      // pole to pole on a sphere
 // Shapes thinner than this (m) are a few pixels wide at any usual zoom: coarse meshes do,
 // and keep the software rasteriser's vertex work down (lines and frames are most solids).
-constexpr float kThinRadius = 0.004f;
+constexpr float kThinRadius = 0.0045f;
 constexpr int kThinSegments = 8;
 constexpr int kThinRings = 4;
 constexpr float kPi = 3.14159265f;
@@ -310,8 +310,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
 
   set_model(Eigen::Matrix4f::Identity(), vpm);
   draw_floor(scene);
-  // Bone meshes are closed surfaces from other tools, not all wound one way: no culling.
-  glDisable(GL_CULL_FACE);
+  // Bone meshes are closed and wound counter-clockwise from outside (the converter sees to it).
   for (const MeshInstance& b : scene.bones) {
     if (b.mesh < 0 || b.mesh >= int(bones_.size())) continue;
     set_model(b.world_T_mesh, vpm);
@@ -320,7 +319,6 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
     glDrawElements(GL_TRIANGLES, bones_[b.mesh].index_count, GL_UNSIGNED_INT, nullptr);
     ++draw_calls_;
   }
-  glEnable(GL_CULL_FACE);
   std::vector<const Solid*> translucent;
   for (const Solid& s : scene.solids) {
     if (s.colour.w() < 1) translucent.push_back(&s);

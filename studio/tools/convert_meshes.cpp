@@ -3,6 +3,7 @@
 // (studio/assets/bones/placement.yaml says which). Prints the fit and its residuals in mm.
 //
 //   sinew-mesh-convert PLACEMENT.yaml --vtp-dir DIR --out-dir DIR
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -132,6 +133,16 @@ int main(int argc, char** argv) {
       const Eigen::Matrix3f normal_map = sinew_T_das4.linear().inverse().transpose().cast<float>();
       for (auto& p : mesh.positions) p = (sinew_T_das4 * p.cast<double>()).cast<float>();
       for (auto& n : mesh.normals) n = (normal_map * n).normalized();
+      // Triangles wound against their vertices' normals (a few in the ribcage and scapula) are
+      // turned over, so that every face is counter-clockwise from outside and the app can cull
+      // back faces (half the pixels of a closed bone).
+      int flipped = 0;
+      for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const auto &p0 = mesh.positions[mesh.indices[t]], &p1 = mesh.positions[mesh.indices[t + 1]], &p2 = mesh.positions[mesh.indices[t + 2]];
+        const Eigen::Vector3f n = mesh.normals[mesh.indices[t]] + mesh.normals[mesh.indices[t + 1]] + mesh.normals[mesh.indices[t + 2]];
+        if ((p1 - p0).cross(p2 - p0).dot(n) < 0) std::swap(mesh.indices[t + 1], mesh.indices[t + 2]), ++flipped;
+      }
+      if (flipped) std::printf("          %d triangles turned to face outwards\n", flipped);
       const std::string out = (std::filesystem::path(out_dir) / (body + ".mesh")).string();
       sinew::studio::write_mesh(out, mesh);
     }

@@ -2,6 +2,8 @@
 // bounds within the quantisation step, unit normals); the shipped bones are rigid images of
 // their sources; a straight path gives a cylinder of the asked radius and length; a ray
 // through a tube picks it, one beside it does not.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -84,7 +86,14 @@ TEST(BoneMesh, ShippedBonesAreRigidImagesOfTheirSources) {
     const TriangleMesh shipped = read_mesh(std::string(SINEW_STUDIO_ASSETS) + "/bones/" + body + ".mesh");
     const TriangleMesh source = read_vtp((kDas4Geometry / file).string());
     ASSERT_EQ(shipped.positions.size(), source.positions.size()) << body;
-    ASSERT_EQ(shipped.indices, source.indices) << body;
+    // The same triangles (the converter may turn a triangle over: its vertices, in any order).
+    ASSERT_EQ(shipped.indices.size(), source.indices.size()) << body;
+    for (std::size_t t = 0; t < source.indices.size(); t += 3) {
+      std::array<std::uint32_t, 3> a{source.indices[t], source.indices[t + 1], source.indices[t + 2]};
+      std::array<std::uint32_t, 3> b{shipped.indices[t], shipped.indices[t + 1], shipped.indices[t + 2]};
+      std::sort(a.begin(), a.end()), std::sort(b.begin(), b.end());
+      ASSERT_EQ(a, b) << body << " triangle " << t / 3;
+    }
     // Edge lengths survive a rigid map (the clavicle is also stretched along its length: its
     // edges may only grow, by at most its stretch of 1.33).
     const bool stretched = std::string(body) == "clavicle";
