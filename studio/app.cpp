@@ -49,14 +49,16 @@ struct App {
   std::unique_ptr<Renderer> renderer;
   double press_x = 0, press_y = 0;  // where the left button went down, for a plain click
   bool plain_press = false;
-  bool pointer_moved = false;  // no hover until the pointer moves (a screenshot has no mouse)
+  // No hover until the pointer moves: by a person's hand, or by a script's "mouse move" when
+  // headless (where the window system's own pointer, parked mid-screen, does not count).
+  bool pointer_moved = false;
+  bool headless = false;
   bool show_panels = true;
   int width = 0, height = 0;
 
   Viewport viewport() const { return scene_viewport(width, height, show_panels); }
   void handle(const InputEvent& e) {
     const Viewport vp = viewport();
-    if (e.type == InputEvent::Type::move) pointer_moved = true;
     // A plain left click (no modifier, no posing key, the mouse still) selects the line under
     // it, or clears the selection over nothing.
     const double mx = interaction.mouse_x(), my = interaction.mouse_y();
@@ -137,6 +139,7 @@ void on_button(GLFWwindow* w, int button, int action, int) {
 }
 
 void on_move(GLFWwindow* w, double x, double y) {
+  if (!app_of(w)->headless) app_of(w)->pointer_moved = true;
   app_of(w)->handle({InputEvent::Type::move, "", Button::left, x, y});
 }
 
@@ -196,6 +199,7 @@ int run_app(const AppOptions& o) {
   app.show_panels = o.panels;
   const std::vector<InputEvent> script = o.script_file.empty() ? std::vector<InputEvent>{} : load_script(o.script_file);
   const bool headless = !o.screenshot_file.empty() || o.measure_frames > 0 || !o.script_file.empty();
+  app.headless = headless;
 
   if (!glfwInit()) throw std::runtime_error("cannot initialise GLFW (is there a display? try xvfb-run)");
   glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -227,7 +231,14 @@ int run_app(const AppOptions& o) {
   app.renderer = std::make_unique<Renderer>();
   if (o.chart == "max_torque") app.panels.chart = ChartKind::max_torques;
   else if (o.chart == "activations") app.panels.chart = ChartKind::activations;
-  app.panels.chart_joint = std::max(app.editor.document().model.joint_index(o.chart_joint), 0);
+  {  // the asked joint, else the first a person can pose (a model may have no "GH")
+    const Model& m = app.editor.document().model;
+    app.panels.chart_joint = m.joint_index(o.chart_joint);
+    for (int j = 0; j < int(m.joints.size()) && app.panels.chart_joint < 0; ++j)
+      if (m.joints[j].coordinate_count > 0 && m.coordinates[m.joints[j].first_coordinate].driver == CoordinateDriver::user)
+        app.panels.chart_joint = j;
+    app.panels.chart_joint = std::max(app.panels.chart_joint, 0);
+  }
   {
     const Model& m = app.editor.document().model;
     app.bones = load_bone_meshes(m, SINEW_STUDIO_ASSETS);
@@ -257,7 +268,10 @@ int run_app(const AppOptions& o) {
   while (!glfwWindowShouldClose(window)) {
     glfwPollEvents();
     glfwGetFramebufferSize(window, &app.width, &app.height);
-    if (next_event < script.size() && frame >= kSettleFrames) app.handle(script[next_event++]);
+    if (next_event < script.size() && frame >= kSettleFrames) {
+      if (script[next_event].type == InputEvent::Type::move) app.pointer_moved = true;
+      app.handle(script[next_event++]);
+    }
     // Measuring: every frame is a changed frame, as while dragging (evaluate + new scene).
     if (o.measure_frames > 0) app.editor.touch();
     if (app.editor.evaluate()) engine_times.push_back(app.editor.document().engine_seconds);

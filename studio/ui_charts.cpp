@@ -224,6 +224,10 @@ int draw_chart(const Document& doc, ChartKind kind, int joint, int selected_line
   for (int c = j.first_coordinate; c < j.first_coordinate + j.coordinate_count; ++c)
     series.push_back({c, axis_colour(principal_axis(j, c))});
   std::sort(series.begin(), series.end(), [&](auto& a, auto& b) { return principal_axis(j, a.coordinate) < principal_axis(j, b.coordinate); });
+  if (series.empty()) {  // a weld (e.g. a model's ground offset): nothing turns here
+    ImGui::TextWrapped("Joint %s has no coordinates: pick another joint.", j.name.c_str());
+    return -1;
+  }
   const Eigen::MatrixXd& all = kind == ChartKind::moment_arms ? doc.data.moment_arms : doc.data.max_torques;
   Eigen::MatrixXd v(series.size(), nl);
   for (int s = 0; s < int(series.size()); ++s) v.row(s) = all.row(series[s].coordinate);

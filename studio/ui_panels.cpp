@@ -395,7 +395,11 @@ void draw_orientation(const Camera& camera, const Viewport& view) {
     const Eigen::Vector3d s = v.block<3, 3>(0, 0) * a.axis;
     const ImVec2 tip(c.x + float(s.x()) * kLength, c.y - float(s.y()) * kLength);
     dl->AddLine(c, tip, a.colour, 2.0f);
-    dl->AddText({tip.x + 2, tip.y - ImGui::GetFontSize() / 2}, a.colour, a.label);
+    // The label beyond the tip, on the side the axis points to, so that labels do not overlap.
+    const float w = ImGui::CalcTextSize(a.label).x, h = ImGui::GetFontSize();
+    const float lx = s.x() >= 0 ? tip.x + 3 : tip.x - w - 3;
+    const float ly = tip.y - h / 2 - float(s.y()) * h * 0.6f;
+    dl->AddText({lx, ly}, a.colour, a.label);
   }
 }
 
