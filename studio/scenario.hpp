@@ -13,6 +13,8 @@
 //   unconstrained: [UR]                  # axes whose torque is left free
 //   hidden_lines: [], hidden_obstacles: []
 //   show_frames: true, show_thorax: true
+//   show_lines: false                    # hides every line (as hidden_lines listing them all)
+//   show_obstacles: false                # the obstacles (wireframes); hidden_obstacles still apply
 //   view: {target: [0.1, -0.2, 0], distance: 1.2, yaw: 30, pitch: 10}   # m, deg
 #include <string>
 

@@ -16,6 +16,7 @@
 #include "bone_mesh.hpp"
 #include "scene.hpp"
 #include "tubes.hpp"
+#include "sinew/model/load_model.hpp"
 
 namespace sinew::studio {
 namespace {
@@ -190,6 +191,34 @@ TEST(Tubes, ARayThroughATubePicksItAndOneBesideItDoesNot) {
   // Past the ends (above the top point) is a miss; the ray starts in front, not behind.
   EXPECT_EQ(pick_tube(batch.segments, Vec3(0, 0.02, -1), Vec3::UnitZ()).line, -1);
   EXPECT_EQ(pick_tube(batch.segments, Vec3(0, -0.1, 1), Vec3::UnitZ()).line, -1);
+}
+
+}  // namespace
+}  // namespace sinew::studio
+
+namespace sinew::studio {
+namespace {
+
+// An .osim model gets the .vtp meshes its bodies name, from its Geometry/ folder, placed by
+// their geometry frames: DAS4's thorax gets its ribs turned 1.57 rad about y (so the ribcage
+// is wider, along x, than deep, along z) and the skull and spine files, absent here, skipped.
+TEST(BoneMesh, AnOsimModelGetsItsOwnGeometryFiles) {
+  const fs::path osim = fs::path(SINEW_SHARED_DIR) / "reference/das4/das4_v4.osim";
+  if (!fs::exists(osim)) GTEST_SKIP() << osim << " is absent";
+  const Model model = load_model(osim.string());
+  const BoneMeshSet set = load_bone_meshes(model, SINEW_STUDIO_ASSETS);
+  for (auto [body, file] : {std::pair{"clavicle_r", "rclavicle.vtp"}, {"scapula_r", "rscapula.vtp"}, {"humerus_r", "rhumerus.vtp"},
+                            {"ulna_r", "rulna.vtp"}, {"radius_r", "rradius.vtp"}, {"thorax", "ground_ribs.vtp"}}) {
+    const int b = model.body_index(body);
+    ASSERT_TRUE(set.has(b)) << body;
+    EXPECT_EQ(set.meshes[set.body_mesh[b]].positions.size(), read_vtp((kDas4Geometry / file).string()).positions.size()) << body;
+  }
+  const Eigen::Vector3f ribs = set.meshes[set.body_mesh[model.body_index("thorax")]].bounds().sizes();
+  EXPECT_GT(ribs.x(), 1.3f * ribs.z()) << ribs.transpose();
+  // A yaml model other than the default gets none: its frames are its own.
+  Model renamed = load_default_model();
+  renamed.name = "another arm";
+  EXPECT_TRUE(load_bone_meshes(renamed, SINEW_STUDIO_ASSETS).meshes.empty());
 }
 
 }  // namespace
