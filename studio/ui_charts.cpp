@@ -81,9 +81,11 @@ int draw_rows(const std::vector<ChartRow>& rows, const Layout& L, int selected_l
       dl->AddRect({L.top.x, y}, {L.top.x + L.width, y + kRowHeight}, IM_COL32(255, 240, 90, 200));
     }
     const float indent = r.first_of_muscle ? 0 : kIndent;
-    dl->PushClipRect({L.top.x, y}, {L.bars_x - 4, y + kRowHeight}, true);
-    dl->AddText({L.top.x + indent, y + (kRowHeight - ImGui::GetFontSize()) / 2}, kText, r.label.c_str());
-    dl->PopClipRect();
+    // Clipped on the CPU to the label column: a clip rectangle per row would split the draw
+    // list into a draw call per row, which the software rasteriser pays for.
+    const ImVec4 clip(L.top.x, y, L.bars_x - 4, y + kRowHeight);
+    dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), {L.top.x + indent, y + (kRowHeight - ImGui::GetFontSize()) / 2}, kText,
+                r.label.c_str(), nullptr, 0.0f, &clip);
     if (mouse.y >= y && mouse.y < y + kRowHeight && mouse.x >= L.top.x && mouse.x < L.top.x + L.width &&
         ImGui::IsWindowHovered())
       hovered = int(i);
