@@ -72,12 +72,13 @@ void add_hand(const Document& doc, const BoneMeshSet* bones, Scene& s) {
   palm_axes.col(0) = w.rotation * side;
   palm_axes.col(1) = w.rotation * along;
   palm_axes.col(2) = w.rotation * normal;
-  s.solids.push_back({Shape::sphere, to_matrix(palm_axes, world(0.05, 0, 0), Vec3(0.04, 0.05, 0.014)), kBoneColour});
+  // The palm from just short of the wrist (the carpus) to the knuckles, 8.5 cm on.
+  s.solids.push_back({Shape::sphere, to_matrix(palm_axes, world(0.04, 0, 0), Vec3(0.04, 0.048, 0.014)), kBoneColour});
   const double finger_at[4] = {0.028, 0.009, -0.01, -0.028}, finger_length[4] = {0.07, 0.078, 0.073, 0.058};
   for (int f = 0; f < 4; ++f)
-    capsule(s, world(0.09, finger_at[f], 0), world(0.09 + finger_length[f], finger_at[f] * 1.1, 0.012), 0.0075, kBoneColour);
-  capsule(s, world(0.02, 0.03, 0.005), world(0.05, 0.055, 0.02), 0.01, kBoneColour);  // the thumb's metacarpal
-  capsule(s, world(0.05, 0.055, 0.02), world(0.085, 0.07, 0.03), 0.0085, kBoneColour);
+    capsule(s, world(0.08, finger_at[f], 0), world(0.08 + finger_length[f], finger_at[f] * 1.1, 0.012), 0.0075, kBoneColour);
+  capsule(s, world(0.012, 0.028, 0.005), world(0.042, 0.053, 0.02), 0.01, kBoneColour);  // the thumb's metacarpal
+  capsule(s, world(0.042, 0.053, 0.02), world(0.077, 0.068, 0.03), 0.0085, kBoneColour);
 }
 
 void add_bones(const Document& doc, const BoneMeshSet* bones, Scene& s) {
