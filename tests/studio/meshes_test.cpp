@@ -223,3 +223,54 @@ TEST(BoneMesh, AnOsimModelGetsItsOwnGeometryFiles) {
 
 }  // namespace
 }  // namespace sinew::studio
+
+namespace sinew::studio {
+namespace {
+
+// The colour of every vertex of the tube batch (RGBA).
+std::vector<Eigen::Vector4f> tube_colours(const Scene& s) {
+  std::vector<Eigen::Vector4f> c;
+  for (std::size_t i = 0; i < s.tubes.vertex_count(); ++i) c.emplace_back(Eigen::Map<const Eigen::Vector4f>(&s.tubes.vertices[i * kTubeVertexFloats + 6]));
+  return c;
+}
+
+// With one line shown, the scale of a signed colouring is that line's own value, so its tube
+// is the colour of ±1; activations colour by the solution; a selected line is highlighted and
+// thicker; a line's pieces carry its index for picking.
+TEST(SceneTubes, ColourShowsTheChosenQuantityOfEachLine) {
+  Document doc = make_document(load_default_model());
+  const Model& m = doc.model;
+  const int line = m.line_index("deltoid_lateral"), gh_z = m.coordinate_index("GH.z");
+  doc.posture[gh_z] = 0.5;
+  doc.loads.torque[gh_z] = 10;
+  ++doc.version;
+  evaluate_document(doc);
+  ASSERT_EQ(doc.solve.status, SolveStatus::optimal);
+  doc.settings.line_visible.assign(m.lines.size(), false);
+  doc.settings.line_visible[line] = true;
+
+  for (LineColouring c : {LineColouring::moment_arm, LineColouring::max_torque}) {
+    const Scene s = build_scene(doc, {nullptr, c, gh_z, -1});
+    const double v = (c == LineColouring::moment_arm ? doc.data.moment_arms : doc.data.max_torques)(gh_z, line);
+    ASSERT_TRUE(s.values_known);
+    EXPECT_NEAR(s.value_scale, std::abs(v), 1e-12);
+    EXPECT_EQ(s.line_values[line], v);
+    const auto colours = tube_colours(s);
+    ASSERT_FALSE(colours.empty());
+    for (const auto& col : colours) EXPECT_EQ(col, signed_colour(v > 0 ? 1 : -1));
+  }
+  const Scene a = build_scene(doc, {nullptr, LineColouring::activation, 0, -1});
+  for (const auto& col : tube_colours(a)) EXPECT_EQ(col, activation_colour(doc.solve.activation[line]));
+  for (const auto& seg : a.tubes.segments) EXPECT_EQ(seg.line, line);
+
+  const Scene sel = build_scene(doc, {nullptr, LineColouring::activation, 0, line});
+  for (const auto& col : tube_colours(sel)) EXPECT_EQ(col, kSelectedLineColour);
+  ASSERT_FALSE(sel.tubes.segments.empty());
+  EXPECT_GT(sel.tubes.segments[0].radius, a.tubes.segments[0].radius);
+  // No solution: grey, not the colour of zero.
+  doc.solve.status = SolveStatus::infeasible;
+  for (const auto& col : tube_colours(build_scene(doc, {nullptr, LineColouring::activation, 0, -1}))) EXPECT_EQ(col, kUnsolvedLineColour);
+}
+
+}  // namespace
+}  // namespace sinew::studio
