@@ -3,6 +3,11 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
+#include <iterator>
+#include <map>
+#include <sstream>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -123,6 +128,83 @@ TriangleMesh read_vtp(const std::string& path) {
     compute_normals(m);
   }
   return m;
+}
+
+TriangleMesh read_obj(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, "cannot open");
+  TriangleMesh m;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "v") {
+      Eigen::Vector3f p;
+      if (!(ls >> p.x() >> p.y() >> p.z())) fail(path, "line " + std::to_string(number) + ": v needs x y z");
+      m.positions.push_back(p);
+    } else if (tag == "f") {
+      std::vector<std::uint32_t> corners;
+      for (std::string c; ls >> c;) {  // "i", "i/t", "i//n" or "i/t/n"; negative: from the end
+        const long i = std::strtol(c.c_str(), nullptr, 10);
+        const long index = i < 0 ? long(m.positions.size()) + i : i - 1;
+        if (i == 0 || index < 0 || index >= long(m.positions.size()))
+          fail(path, "line " + std::to_string(number) + ": vertex " + c + " out of range");
+        corners.push_back(std::uint32_t(index));
+      }
+      if (corners.size() < 3) fail(path, "line " + std::to_string(number) + ": a face needs 3 vertices");
+      for (std::size_t k = 1; k + 1 < corners.size(); ++k) m.indices.insert(m.indices.end(), {corners[0], corners[k], corners[k + 1]});
+    }
+  }
+  compute_normals(m);
+  return m;
+}
+
+TriangleMesh read_stl(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path, "cannot open");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<Eigen::Vector3f> corners;
+  std::uint32_t count = 0;
+  if (bytes.size() >= 84) std::memcpy(&count, bytes.data() + 80, 4);
+  if (bytes.size() >= 84 && bytes.size() == 84 + std::size_t(count) * 50) {  // binary
+    for (std::uint32_t t = 0; t < count; ++t)
+      for (int k = 0; k < 3; ++k) {
+        float p[3];
+        std::memcpy(p, bytes.data() + 84 + std::size_t(t) * 50 + 12 + k * 12, 12);
+        corners.emplace_back(p[0], p[1], p[2]);
+      }
+  } else if (bytes.compare(0, 5, "solid") == 0) {  // ASCII: every "vertex x y z"
+    std::istringstream ls(bytes);
+    for (std::string word; ls >> word;)
+      if (word == "vertex") {
+        Eigen::Vector3f p;
+        if (!(ls >> p.x() >> p.y() >> p.z())) fail(path, "a vertex needs x y z");
+        corners.push_back(p);
+      }
+    if (corners.size() % 3 != 0) fail(path, std::to_string(corners.size()) + " vertices do not make whole triangles");
+  } else {
+    fail(path, "neither binary STL (size 84 + 50 per triangle) nor ASCII STL (\"solid\")");
+  }
+  // STL repeats each corner per triangle: merge equal positions so normals are shared.
+  TriangleMesh m;
+  std::map<std::array<float, 3>, std::uint32_t> seen;
+  for (const auto& p : corners) {
+    const auto [it, added] = seen.try_emplace({p.x(), p.y(), p.z()}, std::uint32_t(m.positions.size()));
+    if (added) m.positions.push_back(p);
+    m.indices.push_back(it->second);
+  }
+  compute_normals(m);
+  return m;
+}
+
+TriangleMesh read_geometry_file(const std::string& path) {
+  std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == ".vtp") return read_vtp(path);
+  if (ext == ".obj") return read_obj(path);
+  if (ext == ".stl") return read_stl(path);
+  fail(path, "not a .vtp, .obj or .stl file");
 }
 
 Eigen::Vector3f quantisation_step(const Eigen::AlignedBox3f& b) { return b.sizes() / (2 * kPositionLevels); }

@@ -34,6 +34,13 @@ struct TriangleMesh {
 // naming the file and what is wrong.
 TriangleMesh read_vtp(const std::string& path);
 
+// Wavefront OBJ (v and f records; faces as fans; normals computed) and STL (binary or ASCII;
+// normals computed, shared corners merged) — the other formats OpenSim models name.
+TriangleMesh read_obj(const std::string& path);
+TriangleMesh read_stl(const std::string& path);
+// By the file's extension: .vtp, .obj or .stl; throws for others.
+TriangleMesh read_geometry_file(const std::string& path);
+
 void write_mesh(const std::string& path, const TriangleMesh& mesh);
 TriangleMesh read_mesh(const std::string& path);
 // The largest position error quantisation can make on `bounds`, m, per axis.

@@ -47,9 +47,9 @@ TriangleMesh osim_body_geometry(const tinyxml2::XMLElement* body, const fs::path
       fs::path found;
       for (const fs::path& p : {dir / file->GetText(), dir / "Geometry" / file->GetText()})
         if (fs::exists(p)) { found = p; break; }
-      if (found.empty() || found.extension() != ".vtp") continue;  // obj/stl: not read
+      if (found.empty()) continue;
       try {
-        TriangleMesh part = read_vtp(found.string());
+        TriangleMesh part = read_geometry_file(found.string());
         const Eigen::Vector3d scale = triple(mesh->FirstChildElement("scale_factors"), Eigen::Vector3d::Ones());
         for (auto& p : part.positions) p = p.cwiseProduct(scale.cast<float>());
         transform_mesh(part, body_T_frame);

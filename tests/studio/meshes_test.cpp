@@ -274,3 +274,58 @@ TEST(SceneTubes, ColourShowsTheChosenQuantityOfEachLine) {
 
 }  // namespace
 }  // namespace sinew::studio
+
+namespace sinew::studio {
+namespace {
+
+// A unit cube as OBJ (quads, "i//n" corners) and a tetrahedron as binary and ASCII STL.
+TEST(BoneMesh, ObjAndStlFilesAreRead) {
+  const fs::path dir = fs::temp_directory_path() / ("sinew_geometry_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "cube.obj") << "# cube\nv 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                                     "f 1//1 4//1 3//1 2//1\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const TriangleMesh cube = read_geometry_file((dir / "cube.obj").string());
+  EXPECT_EQ(cube.positions.size(), 8u);
+  EXPECT_EQ(cube.triangle_count(), 12u);
+  EXPECT_TRUE(cube.bounds().isApprox(Eigen::AlignedBox3f(Eigen::Vector3f::Zero(), Eigen::Vector3f::Ones())));
+  for (const auto& n : cube.normals) EXPECT_NEAR(n.norm(), 1.0, 1e-6);
+  // The corner at the origin: its normal points out of the cube, along -(1,1,1).
+  EXPECT_GT(cube.normals[0].dot(-Eigen::Vector3f::Ones().normalized()), 0.9f);
+
+  const float tet[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  {
+    std::ofstream bin(dir / "tet.stl", std::ios::binary);
+    bin << std::string(80, ' ');
+    const std::uint32_t n = 4;
+    bin.write(reinterpret_cast<const char*>(&n), 4);
+    for (auto& f : faces) {
+      const float normal[3] = {0, 0, 0};
+      bin.write(reinterpret_cast<const char*>(normal), 12);
+      for (int k : f) bin.write(reinterpret_cast<const char*>(tet[k]), 12);
+      bin.write("\0\0", 2);
+    }
+  }
+  std::ofstream ascii(dir / "tet_ascii.STL");
+  ascii << "solid tet\n";
+  for (auto& f : faces) {
+    ascii << " facet normal 0 0 0\n  outer loop\n";
+    for (int k : f) ascii << "   vertex " << tet[k][0] << " " << tet[k][1] << " " << tet[k][2] << "\n";
+    ascii << "  endloop\n endfacet\n";
+  }
+  ascii << "endsolid tet\n";
+  ascii.close();
+  for (const char* f : {"tet.stl", "tet_ascii.STL"}) {
+    const TriangleMesh t = read_geometry_file((dir / f).string());
+    EXPECT_EQ(t.positions.size(), 4u) << f;  // shared corners merged
+    EXPECT_EQ(t.triangle_count(), 4u) << f;
+    EXPECT_TRUE(t.bounds().isApprox(Eigen::AlignedBox3f(Eigen::Vector3f::Zero(), Eigen::Vector3f::Ones()))) << f;
+  }
+  EXPECT_THROW(read_geometry_file((dir / "cube.ply").string()), std::runtime_error);
+  std::ofstream(dir / "bad.obj") << "v 0 0 0\nf 1 2 3\n";
+  EXPECT_THROW(read_obj((dir / "bad.obj").string()), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sinew::studio
