@@ -8,8 +8,8 @@
 #include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/model/near_names.hpp"
 #include "sinew/optimisation/model_problem.hpp"
+#include "sinew/optimisation/posture_solve.hpp"
 #include "sinew/optimisation/problem_file.hpp"
-#include "sinew/optimisation/problem_limits.hpp"
 
 namespace sinew::cli {
 
@@ -103,20 +103,18 @@ HandLoad LoadOptions::hand() const {
 }
 
 void LoadOptions::check_cost_magnitudes(const Model& model, const ActivationProblem& criterion) {
-  ActivationProblem p;
-  make_activation_problem(model, 1, p);  // F_max and PCSA of every line
-  p.cost = criterion.cost;
-  p.exponent = criterion.exponent;
-  const std::string problem = check_magnitudes(p);
+  const std::string problem = sinew::check_cost_magnitudes(model, criterion.cost, criterion.exponent);
   if (!problem.empty()) throw InputError("", 0, "--exponent", problem + " (muscles are numbered as the model's lines)");
 }
 
-Eigen::VectorXd LoadOptions::requested_torques(const Model& model, const Data& data) const {
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(model.coordinates.size());
-  if (!hand_load.empty() || !hand_moment.empty()) static_torques(model, data, hand(), weights(), tau);
+PostureLoads LoadOptions::posture_loads(const Model& model) const {
+  PostureLoads loads;
+  loads.hand_given = !hand_load.empty() || !hand_moment.empty();
+  loads.hand = hand();
+  loads.weights = weights();
   for (const CoordinateValue& t : parse_coordinate_values(model, torques, "--torque", "N·m", limits::kTorque, false))
-    tau[t.coordinate] += t.value;
-  return tau;
+    loads.torques.emplace_back(t.coordinate, t.value);
+  return loads;
 }
 
 }  // namespace sinew::cli

@@ -11,6 +11,7 @@
 #include "sinew/loads/static_torques.hpp"
 #include "sinew/model/data.hpp"
 #include "sinew/model/model.hpp"
+#include "sinew/optimisation/posture_solve.hpp"
 #include "sinew/optimisation/problem.hpp"
 
 namespace sinew::cli {
@@ -55,9 +56,9 @@ struct LoadOptions {
   // Refuses a criterion whose derived weights overflow for this model's muscles
   // (optimisation/problem_limits.hpp), e.g. the stress cost with --exponent 60.
   static void check_cost_magnitudes(const Model& model, const ActivationProblem& criterion);
-  // Requested torque per coordinate (N·m): the explicit --torque values plus, with a hand load,
-  // the torques that hold the arm against its weight (unless --no-weights) and the load.
-  Eigen::VectorXd requested_torques(const Model& model, const Data& data) const;
+  // The loads of --torque, --hand-load, --hand-moment and --no-weights: the explicit torques
+  // plus, with a hand load, the torques that hold the arm against its weight and the load.
+  PostureLoads posture_loads(const Model& model) const;
 };
 
 }  // namespace sinew::cli
