@@ -40,6 +40,27 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 # Where the default model lives; the engine falls back to it when no --model is given.
 set(SINEW_DEFAULT_MODEL "${CMAKE_CURRENT_SOURCE_DIR}/models/default_arm.yaml")
 
+# The Python package (python/): pybind11 and Python 3's headers (Debian pybind11-dev,
+# python3-dev). Debian's own interpreter first: the python3-* packages the package and its
+# tests use (NumPy, pytest, Dask) are installed for it, not for another python3 on PATH.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+if(Python_FOUND AND pybind11_FOUND AND NOT SINEW_SANITIZE AND NOT SINEW_BUILD_FUZZERS)
+  set(sinew_python_default ON)
+else()
+  set(sinew_python_default OFF)
+endif()
+option(SINEW_BUILD_PYTHON "Build the Python package sinew into build/python (needs pybind11 and python3-dev)"
+       ${sinew_python_default})
+if(SINEW_BUILD_PYTHON)
+  # The engine is linked into the extension module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(cli)
 # MuJoCo (Debian libmujoco-dev), the peer sinew is timed against (bench_mujoco_peer,
@@ -66,6 +87,15 @@ endif()
 
 enable_testing()
 add_subdirectory(tests)
+if(SINEW_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "SINEW_BUILD_PYTHON needs pybind11 (Debian pybind11-dev) and python3-dev")
+  endif()
+  message(STATUS "Python package: ${Python_EXECUTABLE}, pybind11 ${pybind11_VERSION}")
+  add_subdirectory(python)
+else()
+  message(STATUS "Python package not built (SINEW_BUILD_PYTHON=OFF, or pybind11/python3-dev not found)")
+endif()
 if(SINEW_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

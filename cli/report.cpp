@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "exit_codes.hpp"
+#include "sinew/evaluate.hpp"
 
 namespace sinew::cli {
 
@@ -25,11 +26,9 @@ Vec3 euler_zyx_angles(const Mat3& r) {
 }
 
 void require_scapula_solved(const Data& data) {
-  const auto& s = data.scapulothoracic;
-  if (s.status == ScapulothoracicStatus::converged || s.status == ScapulothoracicStatus::disabled) return;
-  std::fprintf(stderr, "sinew: no solution: scapulothoracic contact: %s: no AC angles put both guide points on the "
-               "posterior thorax surface at this SC/GH posture (closest first-order distance %.3g m); no pose is "
-               "reported\n", to_string(s.status), s.residual);
+  const std::string failure = posture_failure(data);
+  if (failure.empty()) return;
+  std::fprintf(stderr, "sinew: %s\n", failure.c_str());
   throw CLI::RuntimeError(kExitUnsolved);
 }
 

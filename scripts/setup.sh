@@ -10,6 +10,7 @@ packages=(
   libimgui-dev libglfw3-dev libgl-dev libstb-dev
   xvfb xauth libgl1-mesa-dri
   python3-matplotlib python3-numpy
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-dask python3-distributed
   libmujoco-dev
 )
 missing=()

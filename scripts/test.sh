@@ -12,7 +12,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   # (claims_test.cpp: 86 s against 42 s) and the stack traces keep their file:line.
   bash scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINEW_SANITIZE=ON \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-    -DSINEW_BUILD_BENCHMARKS=OFF -DSINEW_BUILD_STUDIO=OFF -DSINEW_BUILD_PEER=OFF
+    -DSINEW_BUILD_BENCHMARKS=OFF -DSINEW_BUILD_STUDIO=OFF -DSINEW_BUILD_PEER=OFF -DSINEW_BUILD_PYTHON=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
   ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -LE studio
 else

@@ -73,9 +73,10 @@ void requested_torques(const Model& model, const RunLoads& loads, int f, Worker&
   }
 }
 
+// Appends the block's rows to `values`: time, then the layout's columns, per frame.
 void run_block(const Model& model, const Motion& motion, const RunLoads& loads, const RunLayout& layout,
-               const RunSettings& settings,
-               TableFormat format, const Data& fresh, long block, Worker& w, std::string& text, RunSummary& counts) {
+               const RunSettings& settings, const Data& fresh, long block, Worker& w, std::vector<double>& values,
+               RunSummary& counts) {
   // Cold start at a fixed frame: the block's results do not depend on who ran the one before.
   w.data = fresh;
   if (w.solver) w.solver->reset_warm_start();
@@ -142,7 +143,8 @@ void run_block(const Model& model, const Motion& motion, const RunLoads& loads, 
       for (int i = 0; i < n_lines; ++i) row[c++] = posture_ok ? d.lines[i].length : 0.0;
     for (const auto& [q, i] : layout.moment_arms) row[c++] = posture_ok ? d.moment_arms(q, i) : 0.0;
     row[0] = static_cast<double>(status);  // known only after the solve
-    append_row(text, format, motion.time[f], row, c);
+    values.push_back(motion.time[f]);
+    values.insert(values.end(), row, row + c);
 
     ++counts.frames;
     if (clamped && counts.first_clamped < 0) counts.first_clamped = f;
@@ -220,8 +222,19 @@ void evaluate_frame(const Model& model, const Motion& motion, int f, Data& data)
   evaluate(model, data);
 }
 
-RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& loads, const RunSettings& settings,
-                      TableFormat format, const RowSink& sink) {
+namespace {
+
+// A block's results: its rows as values and, when the caller wants text, formatted.
+struct BlockOutput {
+  std::vector<double> values;  // [frames x (1 + columns)] time first
+  std::string text;
+};
+using BlockSink = std::function<void(const BlockOutput& block, long frames_done)>;
+
+// Computes the blocks on settings.threads threads and hands them to `sink` in frame order.
+// With `format`, each worker also formats its block's rows as text.
+RunSummary run_blocks(const Model& model, const Motion& motion, const RunLoads& loads, const RunSettings& settings,
+                      const TableFormat* format, const BlockSink& sink) {
   const auto start = std::chrono::steady_clock::now();
   const RunLayout layout = make_run_layout(model, settings, loads);
   const Data fresh = make_data(model);
@@ -230,7 +243,7 @@ RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& 
   const long ring = 2L * threads;  // blocks computed ahead of the writer, bounding memory
 
   struct Slot {
-    std::string text;
+    BlockOutput output;
     RunSummary counts;
     bool ready = false;
   };
@@ -243,7 +256,7 @@ RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& 
 
   auto work = [&] {
     Worker w(model, fresh, layout, settings);
-    std::string text;
+    BlockOutput output;
     while (true) {
       long block = 0;
       {
@@ -253,9 +266,16 @@ RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& 
         block = next++;
       }
       RunSummary counts;
-      text.clear();
+      output.values.clear();
+      output.text.clear();
       try {
-        run_block(model, motion, loads, layout, settings, format, fresh, block, w, text, counts);
+        run_block(model, motion, loads, layout, settings, fresh, block, w, output.values, counts);
+        if (format) {
+          const size_t width = layout.columns.size() + 1;
+          for (size_t r = 0; r < output.values.size(); r += width)
+            append_row(output.text, *format, output.values[r], output.values.data() + r + 1,
+                       static_cast<int>(width - 1));
+        }
       } catch (...) {
         std::lock_guard lock(mutex);
         if (!failure) failure = std::current_exception();
@@ -265,7 +285,7 @@ RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& 
       }
       std::lock_guard lock(mutex);
       Slot& s = slots[block % ring];
-      std::swap(s.text, text);
+      std::swap(s.output, output);
       s.counts = counts;
       s.ready = true;
       changed.notify_all();
@@ -277,21 +297,21 @@ RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& 
   // This thread writes the blocks in frame order as they complete.
   RunSummary summary;
   bool cancelled = false;
-  std::string text;
+  BlockOutput output;
   for (long b = 0; b < n_blocks; ++b) {
     {
       std::unique_lock lock(mutex);
       changed.wait(lock, [&] { return stop || slots[b % ring].ready; });
       if (stop) break;
       Slot& s = slots[b % ring];
-      std::swap(text, s.text);
+      std::swap(output, s.output);
       merge(summary, s.counts);
       s.ready = false;
       written = b + 1;
     }
     changed.notify_all();
     try {
-      sink(text, summary.frames);
+      sink(output, summary.frames);
     } catch (...) {
       std::lock_guard lock(mutex);
       if (!failure) failure = std::current_exception();
@@ -312,6 +332,22 @@ RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& 
   summary.threads = threads;
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
+}
+
+}  // namespace
+
+RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& loads, const RunSettings& settings,
+                      TableFormat format, const RowSink& sink) {
+  return run_blocks(model, motion, loads, settings, &format,
+                    [&](const BlockOutput& block, long done) { sink(block.text, done); });
+}
+
+RunSummary run_motion_values(const Model& model, const Motion& motion, const RunLoads& loads,
+                             const RunSettings& settings, const ValueSink& sink) {
+  const long width = static_cast<long>(make_run_layout(model, settings, loads).columns.size()) + 1;
+  return run_blocks(model, motion, loads, settings, nullptr, [&](const BlockOutput& block, long done) {
+    sink(block.values.data(), static_cast<long>(block.values.size()) / width, done);
+  });
 }
 
 }  // namespace sinew

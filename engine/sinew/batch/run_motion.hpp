@@ -88,4 +88,11 @@ void evaluate_frame(const Model& model, const Motion& motion, int f, Data& data)
 RunSummary run_motion(const Model& model, const Motion& motion, const RunLoads& loads, const RunSettings& settings,
                       TableFormat format, const RowSink& sink);
 
+// Receives consecutive frames' values, in frame order: `frames` rows of time followed by the
+// layout's columns (make_run_layout), and how many frames are done. The same numbers the
+// text rows of run_motion print.
+using ValueSink = std::function<void(const double* rows, long frames, long frames_done)>;
+RunSummary run_motion_values(const Model& model, const Motion& motion, const RunLoads& loads,
+                             const RunSettings& settings, const ValueSink& sink);
+
 }  // namespace sinew
