@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <memory>
 #include <vector>
 
 #include "sinew/batch/evaluate_postures.hpp"
@@ -51,12 +52,22 @@ Table hand_table(const Table& motion) {
   return t;
 }
 
+// Arg 1: new result arrays per batch, as evaluate_many returns new NumPy arrays (their first
+// touch, 61 MB for 10 000 postures, is part of the cost); Arg 0: the same arrays reused.
 void BM_EvaluatePostures(benchmark::State& state) {
   const Model& m = model();
   const Motion motion = motion_from_table(m, motion_table(), AngleUnit::degrees);
   const size_t nq = m.coordinates.size(), nl = m.lines.size(), n = static_cast<size_t>(motion.frames());
-  std::vector<double> q(n * nq), lengths(n * nl), arms(n * nq * nl), torques(n * nq * nl);
+  const bool fresh = state.range(0) == 1;
+  auto q = std::make_unique<double[]>(n * nq), lengths = std::make_unique<double[]>(n * nl),
+       arms = std::make_unique<double[]>(n * nq * nl), torques = std::make_unique<double[]>(n * nq * nl);
   for (auto _ : state) {
+    if (fresh) {  // uninitialised, as the binding's arrays
+      q.reset(new double[n * nq]);
+      lengths.reset(new double[n * nl]);
+      arms.reset(new double[n * nq * nl]);
+      torques.reset(new double[n * nq * nl]);
+    }
     evaluate_postures(m, motion, 1, [&](int f, const Data& d) {
       for (size_t i = 0; i < nq; ++i) q[f * nq + i] = d.q[i];
       for (size_t l = 0; l < nl; ++l) lengths[f * nl + l] = d.lines[l].length;
@@ -66,11 +77,11 @@ void BM_EvaluatePostures(benchmark::State& state) {
           torques[(f * nq + i) * nl + l] = d.max_torques(i, l);
         }
     });
-    benchmark::DoNotOptimize(torques.data());
+    benchmark::DoNotOptimize(torques.get());
   }
   state.SetItemsProcessed(state.iterations() * motion.frames());
 }
-BENCHMARK(BM_EvaluatePostures)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EvaluatePostures)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_RunValues(benchmark::State& state) {
   const Model& m = model();
@@ -84,13 +95,13 @@ void BM_RunValues(benchmark::State& state) {
     const HandLoadSeries series = hand_loads_from_table(hand, motion);
     loads.hand = &series;
     const size_t width = make_run_layout(m, settings, loads).columns.size() + 1;
-    std::vector<double> out(static_cast<size_t>(motion.frames()) * width);
+    std::unique_ptr<double[]> out(new double[static_cast<size_t>(motion.frames()) * width]);  // as the binding's
     size_t written = 0;
     run_motion_values(m, motion, loads, settings, [&](const double* rows, long frames, long) {
-      std::copy(rows, rows + frames * width, out.begin() + static_cast<long>(written * width));
+      std::copy(rows, rows + frames * width, out.get() + written * width);
       written += static_cast<size_t>(frames);
     });
-    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(out.get());
   }
   state.SetItemsProcessed(state.iterations() * motion_table().rows());
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The Python binding's overhead: Model.evaluate_many and sinew.run on 10 000 postures against
 the same engine calls made from C++ (bench_python_baseline), measured in the same run, one
-thread each. Prints the medians and the ratio Python / C++ (target: within 1.10).
+thread each, alternating round by round. Prints the medians of the times and of the per-round
+ratios Python / C++ (target: within 1.10).
 
     PYTHONPATH=build/python python3 bench/python_overhead.py [--build build] [--repetitions 5]
 """
@@ -54,6 +55,14 @@ def main():
     hand = np.tile([0.0, -20.0, 0.0], (FRAMES, 1))
     q = np.column_stack([motion[name] for name in model.user_coordinates])
 
+    evaluate = lambda: model.evaluate_many(q, threads=1)
+    solve = lambda: sinew.run(model, motion, hand_load=hand, threads=1)
+    cases = [("evaluate_many (C++: new result arrays)", "BM_EvaluatePostures/1", evaluate),
+             ("evaluate_many (C++: result arrays reused)", "BM_EvaluatePostures/0", evaluate),
+             ("run, hand load, solve", "BM_RunValues", solve)]
+    # The machine is shared and noisy: C++ and Python alternate, round by round, and each
+    # round gives a ratio; the medians of the times and of the ratios are reported.
+    times = {label: ([], []) for label, _, _ in cases}
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "motion.csv")
         with open(path, "w") as f:
@@ -61,21 +70,23 @@ def main():
             for r in range(FRAMES):
                 f.write(",".join(repr(float(motion[c][r])) for c in ["time"] + model.user_coordinates) + "\n")
         bench = os.path.join(args.build, "bench", "bench_python_baseline")
-        out = subprocess.run([bench, f"--benchmark_repetitions={args.repetitions}", "--benchmark_format=json",
-                              "--benchmark_report_aggregates_only=true"],
-                             env={**os.environ, "SINEW_BENCH_MOTION": path}, capture_output=True, text=True, check=True)
-    cpp = {b["run_name"]: b["real_time"] / 1000.0 for b in json.loads(out.stdout)["benchmarks"]
-           if b.get("aggregate_name") == "median"}  # ms -> s
-
-    python = {
-        "BM_EvaluatePostures": median_seconds(lambda: model.evaluate_many(q, threads=1), args.repetitions),
-        "BM_RunValues": median_seconds(lambda: sinew.run(model, motion, hand_load=hand, threads=1), args.repetitions),
-    }
-    print(f"{FRAMES} postures, 1 thread, median of {args.repetitions}")
-    print(f"{'':24s} {'C++ (s)':>9s} {'Python (s)':>11s} {'ratio':>7s} {'Python frames/s':>16s}")
-    for name, label in [("BM_EvaluatePostures", "evaluate_many"), ("BM_RunValues", "run (hand load, solve)")]:
-        print(f"{label:24s} {cpp[name]:9.4f} {python[name]:11.4f} {python[name] / cpp[name]:7.3f} "
-              f"{FRAMES / python[name]:16.0f}")
+        for _ in range(args.repetitions):
+            out = subprocess.run([bench, "--benchmark_format=json", "--benchmark_min_time=0.4"],
+                                 env={**os.environ, "SINEW_BENCH_MOTION": path}, capture_output=True, text=True,
+                                 check=True)
+            cpp = {b["run_name"].replace("/real_time", ""): b["real_time"] / 1000.0  # ms -> s
+                   for b in json.loads(out.stdout)["benchmarks"]}
+            python = {id(f): median_seconds(f, 2) for f in (evaluate, solve)}
+            for label, name, f in cases:
+                times[label][0].append(cpp[name])
+                times[label][1].append(python[id(f)])
+    print(f"{FRAMES} postures, 1 thread, medians of {args.repetitions} alternating rounds")
+    print(f"{'':44s} {'C++ (s)':>9s} {'Python (s)':>11s} {'ratio':>7s} {'Python frames/s':>16s}")
+    for label, _, _ in cases:
+        c, p = times[label]
+        ratio = statistics.median(b / a for a, b in zip(c, p))
+        print(f"{label:44s} {statistics.median(c):9.4f} {statistics.median(p):11.4f} {ratio:7.3f} "
+              f"{FRAMES / statistics.median(p):16.0f}")
 
 
 if __name__ == "__main__":

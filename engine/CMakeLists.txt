@@ -14,3 +14,9 @@ add_library(sinew_engine STATIC ${SINEW_ENGINE_SOURCES} "${default_model_cpp}")
 target_include_directories(sinew_engine PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sinew_engine PUBLIC Eigen3::Eigen PRIVATE yaml-cpp PkgConfig::IPOPT PkgConfig::CLP PkgConfig::TINYXML2)
 target_compile_definitions(sinew_engine PUBLIC SINEW_DEFAULT_MODEL="${SINEW_DEFAULT_MODEL}")
+# Built position-independent for the Python module (a shared object): without this, calls
+# between the engine's own functions stay interposable there, which keeps GCC from inlining
+# them and made the module's evaluations ~10 % slower than the same code in a program.
+if(CMAKE_POSITION_INDEPENDENT_CODE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(sinew_engine PRIVATE -fno-semantic-interposition)
+endif()

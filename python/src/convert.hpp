@@ -46,6 +46,8 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 // A new NumPy array of `shape`, zero-filled.
 Array zeros(const std::vector<py::ssize_t>& shape);
+// A new NumPy array of `shape` left unset, for results that write every element.
+inline Array uninitialised(const std::vector<py::ssize_t>& shape) { return Array(shape); }
 // A 1-D array copied from an Eigen vector.
 Array to_array(const Eigen::VectorXd& v);
 // A 2-D [rows x cols] array copied from an Eigen matrix.

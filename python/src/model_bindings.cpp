@@ -152,8 +152,8 @@ py::dict evaluate_many(const ModelHandle& h, const py::object& q, bool degrees, 
     motion.time[f] = static_cast<double>(f);
     motion.lines[f] = static_cast<int>(f) + 1;
   }
-  Array out_q = zeros({n, nq}), lengths = zeros({n, nl}), moment_arms = zeros({n, nq, nl}),
-        max_torques = zeros({n, nq, nl});
+  Array out_q = uninitialised({n, nq}), lengths = uninitialised({n, nl}), moment_arms = uninitialised({n, nq, nl}),
+        max_torques = uninitialised({n, nq, nl});
   py::array_t<bool> valid({n});
   double *pq = out_q.mutable_data(), *pl = lengths.mutable_data(), *pm = moment_arms.mutable_data(),
          *pt = max_torques.mutable_data();

@@ -107,7 +107,7 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
   std::vector<std::string> columns{"time"};
   for (const std::string& c : make_run_layout(model, settings, loads).columns) columns.push_back(c);
   const py::ssize_t width = static_cast<py::ssize_t>(columns.size());
-  Array values = zeros({static_cast<py::ssize_t>(motion.frames()), width});
+  Array values = uninitialised({static_cast<py::ssize_t>(motion.frames()), width});
   double* out = values.mutable_data();
   RunSummary s;
   {
