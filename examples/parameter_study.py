@@ -80,9 +80,9 @@ def plot(model, trials, out):
         if t.name not in results:
             continue
         r = results[t.name]["ranges"][:n_e, k]
-        ax.fill_between(ELEVATIONS, r[:, 0], r[:, 1], alpha=0.15)
-        ax.plot(ELEVATIONS, results[t.name]["requested"][:n_e, k], label=f"{w} N requested")
-    ax.set_title("GH.z torque: feasible range, requested (UH = 0°)")
+        line, = ax.plot(ELEVATIONS, results[t.name]["requested"][:n_e, k], label=f"{w} N")
+        ax.plot(ELEVATIONS, r[:, 1], linestyle="--", color=line.get_color(), linewidth=0.8)
+    ax.set_title("GH.z torque (UH = 0°): requested —, largest --", fontsize=9)
     ax.set_xlabel("GH.z (deg)")
     ax.set_ylabel("torque (N·m)")
     ax.legend(fontsize=7)

@@ -23,7 +23,7 @@ add_dependencies(_sinew sinew_python_files)
 
 # pytest through ctest, with the CLI the tests compare against.
 add_test(NAME python_pytest
-         COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${SINEW_PYTHON_DIR}" "SINEW_CLI=$<TARGET_FILE:sinew>"
+         COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${SINEW_PYTHON_DIR}" "SINEW_CLI=$<TARGET_FILE:sinew>" PYTHONDONTWRITEBYTECODE=1
                  "SINEW_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
                  ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
 set_tests_properties(python_pytest PROPERTIES LABELS python TIMEOUT 120)
