@@ -7,6 +7,7 @@
 #include "sinew/input_limits.hpp"
 #include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/model/near_names.hpp"
+#include "sinew/optimisation/criterion.hpp"
 #include "sinew/optimisation/model_problem.hpp"
 #include "sinew/optimisation/posture_solve.hpp"
 #include "sinew/optimisation/problem_file.hpp"
@@ -81,18 +82,11 @@ bool LoadOptions::girdle_equilibrium(const Model& model) const {
 }
 
 void LoadOptions::set_cost(ActivationProblem& problem) const {
-  if (!cost_from_string(cost, problem.cost))
-    throw InputError("", 0, "--cost " + cost,
-                     "unknown criterion" + suggest(cost, {"sum_squares", "sum_power", "stress", "force_ratio_squared", "min_max"}));
-  const bool powered = problem.cost == Cost::sum_power || problem.cost == Cost::stress;
-  problem.exponent = problem.cost == Cost::stress ? 3.0 : 2.0;
-  if (given(exponent_option)) {
-    if (!powered)
-      throw InputError("", 0, "--exponent", "criterion " + cost + " has no exponent (only sum_power and stress have one)");
-    problem.exponent = exponent;  // within limits::kExponent (checked as parsed)
-  }
-  if (problem.cost == Cost::sum_power && !given(exponent_option))
-    throw InputError("", 0, "--cost sum_power", "needs --exponent p (p >= 1)");
+  // The exponent's range is checked as it is parsed (add_number, limits::kExponent).
+  const Criterion c = parse_criterion(cost, given(exponent_option) ? std::optional<double>(exponent) : std::nullopt,
+                                      CriterionFields{"", "--cost ", "--exponent"});
+  problem.cost = c.cost;
+  problem.exponent = c.exponent;
 }
 
 HandLoad LoadOptions::hand() const {

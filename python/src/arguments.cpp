@@ -4,45 +4,17 @@
 #include <cstdio>
 
 #include "sinew/input_limits.hpp"
-#include "sinew/model/near_names.hpp"
 #include "sinew/optimisation/model_problem.hpp"  // default_constrained_axes
-#include "sinew/optimisation/problem_file.hpp"   // cost_from_string
 
 namespace sinew::python {
 
 Criterion parse_criterion(const std::string& call, const std::string& cost, const std::optional<double>& exponent) {
-  Criterion c;
-  if (!cost_from_string(cost, c.cost))
-    throw InputError(call, 0, "cost=" + cost,
-                     "unknown criterion" + suggest(cost, {"sum_squares", "sum_power", "stress", "force_ratio_squared", "min_max"}));
-  const bool powered = c.cost == Cost::sum_power || c.cost == Cost::stress;
-  c.exponent = c.cost == Cost::stress ? 3.0 : 2.0;
-  if (exponent) {
-    if (!powered)
-      throw InputError(call, 0, "exponent", "criterion " + cost + " has no exponent (only sum_power and stress have one)");
-    const std::string problem = limits::check(*exponent, limits::kExponent);
-    if (!problem.empty()) throw InputError(call, 0, "exponent", problem);
-    c.exponent = *exponent;
-  }
-  if (c.cost == Cost::sum_power && !exponent) throw InputError(call, 0, "cost=sum_power", "needs exponent p (p >= 1)");
-  return c;
+  return sinew::parse_criterion(cost, exponent, CriterionFields{call, "cost=", "exponent"});
 }
 
 std::vector<int> parse_axes(const std::string& call, const Model& model,
                             const std::optional<std::vector<std::string>>& axes) {
-  if (!axes) return default_constrained_axes(model);
-  std::vector<std::string> names;
-  for (const auto& c : model.coordinates) names.push_back(c.name);
-  std::vector<int> out;
-  for (const std::string& name : *axes) {
-    const int c = model.coordinate_index(name);
-    if (c < 0) throw InputError(call, 0, "axes", "unknown coordinate '" + name + "'" + suggest(name, names));
-    for (int a : out)
-      if (a == c) throw InputError(call, 0, "axes", "'" + name + "' given twice");
-    out.push_back(c);
-  }
-  if (out.empty()) throw InputError(call, 0, "axes", "no axes given");
-  return out;
+  return axes ? sinew::parse_axes(model, *axes, call, "axes") : default_constrained_axes(model);
 }
 
 Vec3 parse_vector3(const std::string& call, const std::string& field, const py::object& value, double lowest,

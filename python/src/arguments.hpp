@@ -10,17 +10,13 @@
 
 #include "convert.hpp"
 #include "sinew/model/data.hpp"
+#include "sinew/optimisation/criterion.hpp"
 #include "sinew/optimisation/posture_solve.hpp"
 #include "sinew/optimisation/problem.hpp"
 
 namespace sinew::python {
 
-struct Criterion {
-  Cost cost = Cost::sum_squares;
-  double exponent = 2.0;
-};
-
-// cost: a name of to_string(Cost); exponent: p of sum_power (required), n of stress (default 3).
+// cost=, exponent= (optimisation/criterion.hpp, named as keywords).
 Criterion parse_criterion(const std::string& call, const std::string& cost, const std::optional<double>& exponent);
 
 // Constrained axes by name (None: the seed's default axes).

@@ -372,15 +372,17 @@ void bind_model(py::module_& m) {
       .def_property_readonly("has_hand", [](const ModelHandle& h) { return h.model->hand_body >= 0; })
       .def_property_readonly("has_glenoid", [](const ModelHandle& h) { return h.model->glenoid.enabled; })
       .def_property_readonly("import_notes", [](const ModelHandle& h) { return h.model->import_notes; })
-      .def("evaluate", &evaluate_one, py::arg("q"), py::arg("degrees") = true, py::arg("strict") = false)
-      .def("evaluate_many", &evaluate_many, py::arg("q"), py::arg("degrees") = true, py::arg("threads") = 0)
-      .def("solve", &solve, py::arg("q"), py::arg("degrees") = true, py::arg("strict") = false,
+      .def("evaluate", &evaluate_one, "One posture's evaluation as a dict (sinew.Model.evaluate).", py::arg("q"),
+           py::arg("degrees") = true, py::arg("strict") = false)
+      .def("evaluate_many", &evaluate_many, "Many postures' evaluations, GIL released (sinew.Model.evaluate_many).",
+           py::arg("q"), py::arg("degrees") = true, py::arg("threads") = 0)
+      .def("solve", &solve, "One posture's static optimisation as a dict (sinew.Model.solve).", py::arg("q"), py::arg("degrees") = true, py::arg("strict") = false,
            py::arg("torques") = std::map<std::string, double>{}, py::arg("hand_load") = py::none(),
            py::arg("hand_moment") = py::none(), py::arg("weights") = py::none(), py::arg("stability") = true,
            py::arg("cost") = "sum_squares", py::arg("exponent") = py::none(), py::arg("axes") = py::none(),
            py::arg("check") = false);
-  m.def("load_model", &load, py::arg("path"));
-  m.def("default_model", [] { return handle(load_default_model()); });
+  m.def("load_model", &load, "Loads a YAML or .osim model file (sinew.load_model).", py::arg("path"));
+  m.def("default_model", [] { return handle(load_default_model()); }, "The built-in default model.");
 }
 
 }  // namespace sinew::python

@@ -136,7 +136,7 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
 }  // namespace
 
 void bind_run(py::module_& m) {
-  m.def("run", &run, py::arg("model"), py::arg("motion"), py::arg("torques") = py::none(),
+  m.def("run", &run, "A whole motion as (columns, values, summary), GIL released (sinew.run).", py::arg("model"), py::arg("motion"), py::arg("torques") = py::none(),
         py::arg("hand_load") = py::none(), py::arg("angles") = "deg", py::arg("cost") = "sum_squares",
         py::arg("exponent") = py::none(), py::arg("axes") = py::none(), py::arg("lengths") = false,
         py::arg("moment_arms") = false, py::arg("reactions") = false, py::arg("threads") = 0);

@@ -21,22 +21,29 @@ std::vector<int> default_constrained_axes(const Model& model) {
 }
 
 std::vector<int> parse_axes(const Model& model, const std::string& list) {
-  std::vector<std::string> names;
-  for (const auto& c : model.coordinates) names.push_back(c.name);
-  std::vector<int> axes;
+  std::vector<std::string> given;
   size_t start = 0;
   while (start <= list.size()) {
     const size_t comma = std::min(list.find(',', start), list.size());
-    const std::string name = list.substr(start, comma - start);
+    if (comma > start) given.push_back(list.substr(start, comma - start));
     start = comma + 1;
-    if (name.empty()) continue;
+  }
+  return parse_axes(model, given, "", "--axes");
+}
+
+std::vector<int> parse_axes(const Model& model, const std::vector<std::string>& given, const std::string& file,
+                            const std::string& field) {
+  std::vector<std::string> names;
+  for (const auto& c : model.coordinates) names.push_back(c.name);
+  std::vector<int> axes;
+  for (const std::string& name : given) {
     const int c = model.coordinate_index(name);
-    if (c < 0) throw InputError("", 0, "--axes", "unknown coordinate '" + name + "'" + suggest(name, names));
+    if (c < 0) throw InputError(file, 0, field, "unknown coordinate '" + name + "'" + suggest(name, names));
     for (int a : axes)
-      if (a == c) throw InputError("", 0, "--axes", "'" + name + "' given twice");
+      if (a == c) throw InputError(file, 0, field, "'" + name + "' given twice");
     axes.push_back(c);
   }
-  if (axes.empty()) throw InputError("", 0, "--axes", "no axes given");
+  if (axes.empty()) throw InputError(file, 0, field, "no axes given");
   return axes;
 }
 

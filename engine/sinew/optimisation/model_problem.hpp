@@ -17,6 +17,9 @@ std::vector<int> default_constrained_axes(const Model& model);
 
 // Parses "SC.x,SC.z,UH" into coordinate indices; throws InputError naming the unknown ones.
 std::vector<int> parse_axes(const Model& model, const std::string& list);
+// The same for names already apart; InputError(file, 0, field, ...) names the input.
+std::vector<int> parse_axes(const Model& model, const std::vector<std::string>& names, const std::string& file,
+                            const std::string& field);
 
 // Sizes `problem` for the model's lines and `axes` (once; reuse it every frame).
 void make_activation_problem(const Model& model, int axes, ActivationProblem& problem);
