@@ -75,7 +75,7 @@ def plot(model, trials, out):
     axes[0].legend(fontsize=7)
     # Feasible GH.z torque range against elevation, elbow straight, per load.
     ax = axes[-1]
-    k = model.axes.index("GH.z")
+    k = list(next(iter(results.values()))["axes"]).index("GH.z")
     for t, w in zip(trials, LOADS):
         if t.name not in results:
             continue

@@ -103,8 +103,9 @@ class Solution:
         evaluation: the evaluated posture.
         cost, exponent: the criterion.
         status: "optimal", "infeasible" or "not_converged"; reason: why not converged.
-        stability: whether glenohumeral stability was applied; cause: why an infeasible
-            request fails only because of it.
+        stability: whether glenohumeral stability was applied; girdle: whether the girdle
+            was balanced on the thorax contact; cause: why an infeasible request fails only
+            because of those rows (dislocation, lift-off).
         objective, iterations: the criterion's value and the solver's iterations.
         axes: the constrained axes; requested, residual: [n_axes] N·m; nearest: [n_axes]
             the nearest reachable torques when infeasible (else None).
@@ -117,6 +118,8 @@ class Solution:
             moment_proximal}} in N and N·m (world, or the joint's reference frame).
         glenoid: when optimal and the model has a glenoid: the GH force in the glenoid frame
             (N), its angles (deg), ellipse, compressive, inside.
+        thorax_contact: when optimal with the girdle balanced: [TS, AI] each {position,
+            normal, force} (m, unit, N; world), the thorax's push on the scapula.
     """
 
     evaluation: Evaluation
@@ -125,6 +128,7 @@ class Solution:
     status: str
     reason: str
     stability: bool
+    girdle: bool
     cause: str
     objective: float
     iterations: int
@@ -139,6 +143,7 @@ class Solution:
     forces: np.ndarray
     joint_reactions: Optional[Dict[str, Dict[str, np.ndarray]]]
     glenoid: Optional[Dict[str, Any]]
+    thorax_contact: Optional[List[Dict[str, np.ndarray]]]
 
     @property
     def optimal(self) -> bool:
@@ -280,6 +285,7 @@ class Model:
               hand_load: Optional[Sequence[float]] = None, hand_moment: Optional[Sequence[float]] = None,
               weights: Optional[bool] = None, stability: bool = True, cost: str = "sum_squares",
               exponent: Optional[float] = None, axes: Optional[Sequence[str]] = None,
+              seven_axes: bool = False, balance_sc_y: bool = False,
               degrees: bool = True, strict: bool = False, check: bool = False) -> Solution:
         """Static optimisation at one posture, as ``sinew pose --torque/--hand-load``.
 
@@ -295,16 +301,23 @@ class Model:
                 False is ``--no-stability``.
             cost: sum_squares, sum_power, stress, force_ratio_squared or min_max (``--cost``).
             exponent: p of sum_power (required), n of stress (default 3) (``--exponent``).
-            axes: the constrained axes (default :attr:`axes`).
+            axes: the constrained axes (``--axes``). By default, on a model with the
+                scapulothoracic contact, the whole girdle is balanced (SC and AC about every axis,
+                the thorax pressing on the scapula at TS and AI), as ``sinew pose``; otherwise
+                :attr:`axes`.
+            seven_axes: the seed's problem, torques about :attr:`axes` only (``--seven-axes``).
+            balance_sc_y: with the girdle balanced, balance SC.y as well (``--balance-sc-y``).
             check: raise SolveError unless optimal.
 
         Raises:
-            InputError, PostureError, SolveError (with check=True).
+            InputError, PostureError, SolveError (with check=True, or where the girdle's
+            contact forces are not determined at the posture).
         """
         d = self._handle.solve(self.posture(q, degrees), degrees, strict, dict(torques or {}),
                                None if hand_load is None else np.asarray(hand_load, dtype=np.float64),
                                None if hand_moment is None else np.asarray(hand_moment, dtype=np.float64),
-                               weights, stability, cost, exponent, None if axes is None else list(axes), check)
+                               weights, stability, cost, exponent, None if axes is None else list(axes),
+                               seven_axes, balance_sc_y, check)
         d["evaluation"] = Evaluation(**d["evaluation"])
         return Solution(**d)
 

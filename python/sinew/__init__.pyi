@@ -46,6 +46,7 @@ class Solution:
     status: str
     reason: str
     stability: bool
+    girdle: bool
     cause: str
     objective: float
     iterations: int
@@ -60,6 +61,7 @@ class Solution:
     forces: npt.NDArray[np.float64]
     joint_reactions: Optional[Dict[str, Dict[str, npt.NDArray[np.float64]]]]
     glenoid: Optional[Dict[str, Any]]
+    thorax_contact: Optional[List[Dict[str, npt.NDArray[np.float64]]]]
     @property
     def optimal(self) -> bool: ...
 
@@ -93,7 +95,8 @@ class Model:
     def solve(self, q: Posture = ..., *, torques: Optional[Mapping[str, float]] = ...,
               hand_load: Optional[Sequence[float]] = ..., hand_moment: Optional[Sequence[float]] = ...,
               weights: Optional[bool] = ..., stability: bool = ..., cost: str = ...,
-              exponent: Optional[float] = ..., axes: Optional[Sequence[str]] = ..., degrees: bool = ...,
+              exponent: Optional[float] = ..., axes: Optional[Sequence[str]] = ..., seven_axes: bool = ...,
+              balance_sc_y: bool = ..., degrees: bool = ...,
               strict: bool = ..., check: bool = ...) -> Solution: ...
 
 def load_model(path: Union[str, os.PathLike[str]]) -> Model: ...

@@ -95,17 +95,22 @@ def compute(trial: Trial) -> Dict[str, np.ndarray]:
         return {"columns": np.array(list(table.keys())),
                 "values": np.column_stack([table[c] for c in table])}
     postures = np.asarray(trial.postures, dtype=np.float64)
+    solutions = []
+    for q in postures:
+        try:
+            solutions.append(model.solve(q, **dict(trial.options)))
+        except sinew.PostureError:
+            solutions.append(None)  # no scapulothoracic contact pose
+    # The axes of the problem (with the girdle balanced, those of make_girdle_equilibrium).
+    axes = next((s.axes for s in solutions if s is not None), list(trial.options.get("axes") or model.axes))
     n, lines = postures.shape[0], len(model.lines)
-    axes = list(trial.options.get("axes") or model.axes)
     out = {"postures": postures, "axes": np.array(axes), "lines": np.array([l.name for l in model.lines]),
-           "status": np.empty(n, dtype="U13"), "activations": np.full((n, lines), np.nan),
+           "status": np.empty(n, dtype="U15"), "activations": np.full((n, lines), np.nan),
            "forces": np.full((n, lines), np.nan), "ranges": np.full((n, len(axes), 2), np.nan),
            "requested": np.full((n, len(axes)), np.nan)}
-    for k in range(n):
-        try:
-            s = model.solve(postures[k], **dict(trial.options))
-        except sinew.PostureError:
-            out["status"][k] = "invalid_posture"
+    for k, s in enumerate(solutions):
+        if s is None or s.axes != axes:
+            out["status"][k] = "invalid_posture" if s is None else "other_axes"
             continue
         out["status"][k] = s.status
         out["requested"][k] = s.requested

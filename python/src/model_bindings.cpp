@@ -13,6 +13,7 @@
 #include "sinew/batch/evaluate_postures.hpp"
 #include "sinew/evaluate.hpp"
 #include "sinew/input_limits.hpp"
+#include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/model/near_names.hpp"
 #include "sinew/optimisation/model_problem.hpp"
@@ -215,7 +216,8 @@ py::dict glenoid_dict(const GlenoidLoad& g) {
 py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool strict,
                const std::map<std::string, double>& torques, const py::object& hand_load,
                const py::object& hand_moment, std::optional<bool> weights, bool stability, const std::string& cost,
-               std::optional<double> exponent, std::optional<std::vector<std::string>> axes_names, bool check) {
+               std::optional<double> exponent, std::optional<std::vector<std::string>> axes_names, bool seven_axes,
+               bool balance_sc_y, bool check) {
   const std::string call = "solve()";
   const Model& model = *h.model;
   const bool hand_given = !hand_load.is_none() || !hand_moment.is_none();
@@ -232,8 +234,26 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   Data data = make_data(model);
   Eigen::VectorXd asked;
   pose(call, model, q, degrees, strict, data, asked);
-  const std::vector<int> axes = parse_axes(call, model, axes_names);
   const Criterion criterion = parse_criterion(call, cost, exponent);
+  // The girdle in equilibrium (cli/load_options.cpp, LoadOptions::girdle_equilibrium).
+  if (seven_axes && axes_names)
+    throw InputError(call, 0, "seven_axes", "names the seed's axes, and axes names others: give one of them");
+  if (seven_axes && !has_girdle_equilibrium(model))
+    throw InputError(call, 0, "seven_axes", "the model " + model.source_file +
+                     " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
+  PostureSolveOptions settings;
+  settings.cost = criterion.cost;
+  settings.exponent = criterion.exponent;
+  settings.stability = stability;
+  settings.girdle = has_girdle_equilibrium(model) && !seven_axes && !axes_names;
+  settings.balance_sc_y = balance_sc_y;
+  if (balance_sc_y && !settings.girdle)
+    throw InputError(call, 0, "balance_sc_y", "balances SC.y within the girdle's equilibrium, which " +
+                     std::string(seven_axes ? "seven_axes" : axes_names ? "axes" : "this model") + " leaves out");
+  if (!(settings.girdle && stability_supported(criterion.cost, criterion.exponent)))
+    settings.axes = parse_axes(call, model, axes_names);
+  PostureSolver solver(model, data, settings);
+  const std::vector<int>& axes = solver.axes();
 
   PostureLoads loads;
   loads.hand_given = hand_given;
@@ -250,7 +270,7 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
     if (c < 0) throw InputError(call, 0, "torques[" + name + "]", "unknown coordinate '" + name + "'" + suggest(name, names));
     const std::string problem = limits::check(value, limits::kTorque);
     if (!problem.empty()) throw InputError(call, 0, "torques[" + name + "]", problem);
-    if (std::find(axes.begin(), axes.end(), c) == axes.end())
+    if (!solver.accepts_torque(c))
       throw InputError(call, 0, "torques[" + name + "]",
                        "'" + model.coordinates[c].name + "' is not a constrained axis (add it with axes=...)");
     loads.torques.emplace_back(c, value);
@@ -259,11 +279,12 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   if (!magnitudes.empty())
     throw InputError(call, 0, "exponent", magnitudes + " (muscles are numbered as the model's lines)");
 
-  PostureSolver solver(model, axes, criterion.cost, criterion.exponent, stability);
+  bool determined = false;
   {
     py::gil_scoped_release release;
-    solver.solve(model, data, loads);
+    determined = solver.solve(model, data, loads);
   }
+  if (!determined) throw SolveError("unsolved: " + solver.indeterminate());
   const ActivationSolution& s = solver.solution();
   const py::ssize_t na = static_cast<py::ssize_t>(axes.size()), nl = static_cast<py::ssize_t>(model.lines.size());
   py::list axis_names, range_status, failing;
@@ -285,13 +306,16 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   out["status"] = to_string(s.status);
   out["reason"] = s.reason;
   out["stability"] = solver.stable();
+  out["girdle"] = solver.balanced();
   out["cause"] = solver.infeasible_cause();
   out["objective"] = s.objective;
   out["iterations"] = s.iterations;
   out["axes"] = axis_names;
-  out["requested"] = to_array(solver.problem().torques);
+  out["requested"] = to_array(solver.requested());
   out["residual"] = to_array(s.torque_residual);
-  out["nearest"] = s.status == SolveStatus::infeasible ? py::object(to_array(s.nearest_torques)) : py::object(py::none());
+  Eigen::VectorXd nearest = s.nearest_torques;  // in the torques as asked
+  if (solver.offsets().size()) nearest += solver.offsets();
+  out["nearest"] = s.status == SolveStatus::infeasible ? py::object(to_array(nearest)) : py::object(py::none());
   out["ranges"] = ranges;
   out["range_status"] = range_status;
   out["failing_axes"] = failing;
@@ -301,6 +325,19 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   out["glenoid"] = solver.reacted() && solver.reactions().glenoid.evaluated
                        ? py::object(glenoid_dict(solver.reactions().glenoid))
                        : py::object(py::none());
+  py::object contact = py::none();
+  if (const ThoraxContact* c = solver.contact()) {
+    py::list points;
+    for (int k = 0; k < 2; ++k) {
+      py::dict d;
+      d["position"] = to_array(c->points[k]);
+      d["normal"] = to_array(c->normals[k]);
+      d["force"] = to_array(c->forces[k]);
+      points.append(d);
+    }
+    contact = points;
+  }
+  out["thorax_contact"] = contact;
   if (check && s.status != SolveStatus::optimal) {
     std::string message = std::string("the solve is ") + to_string(s.status);
     if (!failing.empty()) {
@@ -380,7 +417,7 @@ void bind_model(py::module_& m) {
            py::arg("torques") = std::map<std::string, double>{}, py::arg("hand_load") = py::none(),
            py::arg("hand_moment") = py::none(), py::arg("weights") = py::none(), py::arg("stability") = true,
            py::arg("cost") = "sum_squares", py::arg("exponent") = py::none(), py::arg("axes") = py::none(),
-           py::arg("check") = false);
+           py::arg("seven_axes") = false, py::arg("balance_sc_y") = false, py::arg("check") = false);
   m.def("load_model", &load, "Loads a YAML or .osim model file (sinew.load_model).", py::arg("path"));
   m.def("default_model", [] { return handle(load_default_model()); }, "The built-in default model.");
 }

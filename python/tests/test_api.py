@@ -96,11 +96,17 @@ def test_evaluate_many_invalid_rows_are_nan(model):
 
 
 def test_solve_types(model):
+    seed = model.solve({"GH.z": 30.0}, hand_load=(0, -20, 0), seven_axes=True)
+    assert seed.axes == model.axes and not seed.girdle and seed.thorax_contact is None
     s = model.solve({"GH.z": 30.0}, hand_load=(0, -20, 0))
     assert isinstance(s, sinew.Solution) and isinstance(s.evaluation, sinew.Evaluation)
-    assert s.status == "optimal" and s.optimal and s.stability and s.cost == "sum_squares"
-    na, nl = len(model.axes), len(model.lines)
-    assert s.axes == model.axes and s.activations.shape == (nl,) and s.forces.shape == (nl,)
+    assert s.status == "optimal" and s.optimal and s.stability and s.girdle and s.cost == "sum_squares"
+    na, nl = len(s.axes), len(model.lines)
+    assert set(model.axes) - {"SC.x", "SC.z"} <= set(s.axes)  # the girdle's rows and the arm's axes
+    assert s.activations.shape == (nl,) and s.forces.shape == (nl,)
+    assert [set(c) for c in s.thorax_contact] == [{"position", "normal", "force"}] * 2
+    # The thorax pushes: each contact force points along its outward normal.
+    assert all(c["force"] @ c["normal"] >= 0 for c in s.thorax_contact)
     assert s.ranges.shape == (na, 2) and (s.ranges[:, 0] <= s.ranges[:, 1]).all()
     assert s.requested.shape == (na,) and s.nearest is None and s.failing_axes == []
     assert ((s.activations >= 0) & (s.activations <= 1)).all()
@@ -131,7 +137,7 @@ def test_solve_options(model):
 
 def test_infeasible_solution(model):
     s = model.solve(hand_load=(0, -500, 0))
-    assert s.status == "infeasible" and s.failing_axes and s.nearest.shape == (len(model.axes),)
+    assert s.status == "infeasible" and s.failing_axes and s.nearest.shape == (len(s.axes),)
     assert s.joint_reactions is None and s.glenoid is None
     with pytest.raises(sinew.SolveError, match="infeasible"):
         model.solve(hand_load=(0, -500, 0), check=True)
@@ -166,6 +172,8 @@ def test_input_errors(model):
         (dict(torques={"UH": 1.0}, weights=False), "weights", "no hand_load"),
         (dict(hand_load=(0, -20, 0), axes=["UH", "UH"]), "axes", "given twice"),
         (dict(), "torques", "nothing to solve"),
+        (dict(hand_load=(0, -20, 0), seven_axes=True, axes=["UH"]), "seven_axes", "give one of them"),
+        (dict(hand_load=(0, -20, 0), seven_axes=True, balance_sc_y=True), "balance_sc_y", "leaves out"),
     ]
     for kwargs, field, message in cases:
         with pytest.raises(sinew.InputError, match=message.replace("[", r"\[")) as e:

@@ -35,6 +35,10 @@ POSES = [
     ({}, [], dict(hand_load=(0, -40, 0), stability=False, weights=False),
      ["--hand-load", "0,-40,0", "--no-stability", "--no-weights"]),
     ({}, [], dict(hand_load=(0, -500, 0)), ["--hand-load", "0,-500,0"]),  # infeasible
+    ({"GH.z": 45.0}, ["--set", "GH.z=45"], dict(hand_load=(0, -20, 0), seven_axes=True),
+     ["--hand-load", "0,-20,0", "--seven-axes"]),
+    ({"GH.z": 45.0}, ["--set", "GH.z=45"], dict(hand_load=(0, -20, 0), balance_sc_y=True),
+     ["--hand-load", "0,-20,0", "--balance-sc-y"]),
 ]
 
 
@@ -64,6 +68,7 @@ def test_pose_matches_cli(model, cli, posture, set_args, loads, load_args):
     assert o["status"] == s.status and o["cost"] == s.cost
     assert same_printed(s.objective, o["objective"]) and o["iterations"] == s.iterations
     assert ("stability" in o and o["stability"].startswith("glenohumeral stability: on")) == s.stability
+    assert ("girdle" in o and o["girdle"].startswith("girdle in equilibrium: SC")) == s.girdle
     if "cause" in o:
         assert o["cause"] == s.cause
     for k, axis in enumerate(o["axes"]):
@@ -85,6 +90,10 @@ def test_pose_matches_cli(model, cli, posture, set_args, loads, load_args):
                 assert all(same_printed(v, p) for v, p in zip(mine[key], r[key])), (r["joint"], key)
             if "angle_deg" in r:
                 assert same_printed(s.glenoid["angle"], r["angle_deg"]) and r["inside_glenoid"] == s.glenoid["inside"]
+        assert ("thorax_contact" in j) == (s.thorax_contact is not None)
+        for printed, mine in zip(j.get("thorax_contact", []), s.thorax_contact or []):
+            for key in ("position", "normal", "force"):
+                assert all(same_printed(v, p) for v, p in zip(mine[key], printed[key])), key
     else:
         assert "joint_reactions" not in j and s.joint_reactions is None
 
