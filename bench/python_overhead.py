@@ -56,9 +56,11 @@ def main():
     q = np.column_stack([motion[name] for name in model.user_coordinates])
 
     evaluate = lambda: model.evaluate_many(q, threads=1)
+    previous = model.evaluate_many(q, threads=1)
+    evaluate_out = lambda: model.evaluate_many(q, threads=1, out=previous)
     solve = lambda: sinew.run(model, motion, hand_load=hand, threads=1)
     cases = [("evaluate_many (C++: new result arrays)", "BM_EvaluatePostures/1", evaluate),
-             ("evaluate_many (C++: result arrays reused)", "BM_EvaluatePostures/0", evaluate),
+             ("evaluate_many out= (C++: arrays reused)", "BM_EvaluatePostures/0", evaluate_out),
              ("run, hand load, solve", "BM_RunValues", solve)]
     # The machine is shared and noisy: C++ and Python alternate, round by round, and each
     # round gives a ratio; the medians of the times and of the ratios are reported.
@@ -76,7 +78,7 @@ def main():
                                  check=True)
             cpp = {b["run_name"].replace("/real_time", ""): b["real_time"] / 1000.0  # ms -> s
                    for b in json.loads(out.stdout)["benchmarks"]}
-            python = {id(f): median_seconds(f, 2) for f in (evaluate, solve)}
+            python = {id(f): median_seconds(f, 2) for f in (evaluate, evaluate_out, solve)}
             for label, name, f in cases:
                 times[label][0].append(cpp[name])
                 times[label][1].append(python[id(f)])

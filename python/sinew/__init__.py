@@ -267,7 +267,8 @@ class Model:
         """
         return Evaluation(**self._handle.evaluate(self.posture(q, degrees), degrees, strict))
 
-    def evaluate_many(self, q: np.ndarray, *, degrees: bool = True, threads: int = 0) -> Dict[str, np.ndarray]:
+    def evaluate_many(self, q: np.ndarray, *, degrees: bool = True, threads: int = 0,
+                      out: Optional[Dict[str, np.ndarray]] = None) -> Dict[str, np.ndarray]:
         """Evaluate many postures on ``threads`` threads (0: every core), GIL released.
 
         Args:
@@ -278,8 +279,13 @@ class Model:
             that row's values NaN), "lengths": [n x n_lines] m, "moment_arms" and
             "max_torques": [n x n_coordinates x n_lines] m and N·m}. The results do not depend
             on ``threads`` (the frames are cold-started in fixed blocks, as ``sinew run``).
+
+        Args:
+            out: a previous result of the same shapes, written over instead of new arrays
+                (10 000 postures of the default model are 61 MB: new arrays cost their first
+                touch each call).
         """
-        return self._handle.evaluate_many(np.ascontiguousarray(q, dtype=np.float64), degrees, threads)
+        return self._handle.evaluate_many(np.ascontiguousarray(q, dtype=np.float64), degrees, threads, out)
 
     def solve(self, q: Posture = None, *, torques: Optional[Mapping[str, float]] = None,
               hand_load: Optional[Sequence[float]] = None, hand_moment: Optional[Sequence[float]] = None,

@@ -128,7 +128,24 @@ py::dict evaluate_one(const ModelHandle& h, const py::object& q, bool degrees, b
   return evaluation(model, data, asked);
 }
 
-py::dict evaluate_many(const ModelHandle& h, const py::object& q, bool degrees, int threads) {
+// out[key] when it is a C-contiguous array of `shape` and type T (to be written over), else a new one.
+template <class T>
+py::array_t<T> output(const py::object& out, const char* key, const std::vector<py::ssize_t>& shape) {
+  if (!out.is_none()) {
+    const py::dict d = out.cast<py::dict>();
+    if (d.contains(key) && py::isinstance<py::array_t<T>>(d[key])) {
+      py::array_t<T> a = d[key].cast<py::array_t<T>>();
+      bool same = a.ndim() == static_cast<py::ssize_t>(shape.size()) && (a.flags() & py::array::c_style) && a.writeable();
+      for (size_t k = 0; same && k < shape.size(); ++k) same = a.shape(k) == shape[k];
+      if (same) return a;
+    }
+    throw InputError("evaluate_many()", 0, std::string("out[") + key + "]",
+                     "needs a writeable C-contiguous array of the result's shape and type (a previous result)");
+  }
+  return py::array_t<T>(shape);
+}
+
+py::dict evaluate_many(const ModelHandle& h, const py::object& q, bool degrees, int threads, const py::object& out) {
   const std::string call = "evaluate_many()";
   const Model& model = *h.model;
   const std::vector<int> user = user_coordinates(model);
@@ -153,9 +170,10 @@ py::dict evaluate_many(const ModelHandle& h, const py::object& q, bool degrees, 
     motion.time[f] = static_cast<double>(f);
     motion.lines[f] = static_cast<int>(f) + 1;
   }
-  Array out_q = uninitialised({n, nq}), lengths = uninitialised({n, nl}), moment_arms = uninitialised({n, nq, nl}),
-        max_torques = uninitialised({n, nq, nl});
-  py::array_t<bool> valid({n});
+  Array out_q = output<double>(out, "q", {n, nq}), lengths = output<double>(out, "lengths", {n, nl}),
+        moment_arms = output<double>(out, "moment_arms", {n, nq, nl}),
+        max_torques = output<double>(out, "max_torques", {n, nq, nl});
+  py::array_t<bool> valid = output<bool>(out, "valid", {n});
   double *pq = out_q.mutable_data(), *pl = lengths.mutable_data(), *pm = moment_arms.mutable_data(),
          *pt = max_torques.mutable_data();
   bool* pv = valid.mutable_data();
@@ -177,13 +195,13 @@ py::dict evaluate_many(const ModelHandle& h, const py::object& q, bool degrees, 
         }
     });
   }
-  py::dict out;
-  out["q"] = out_q;
-  out["valid"] = valid;
-  out["lengths"] = lengths;
-  out["moment_arms"] = moment_arms;
-  out["max_torques"] = max_torques;
-  return out;
+  py::dict result;
+  result["q"] = out_q;
+  result["valid"] = valid;
+  result["lengths"] = lengths;
+  result["moment_arms"] = moment_arms;
+  result["max_torques"] = max_torques;
+  return result;
 }
 
 py::dict reactions_dict(const Model& model, const JointReactions& r) {
@@ -412,7 +430,7 @@ void bind_model(py::module_& m) {
       .def("evaluate", &evaluate_one, "One posture's evaluation as a dict (sinew.Model.evaluate).", py::arg("q"),
            py::arg("degrees") = true, py::arg("strict") = false)
       .def("evaluate_many", &evaluate_many, "Many postures' evaluations, GIL released (sinew.Model.evaluate_many).",
-           py::arg("q"), py::arg("degrees") = true, py::arg("threads") = 0)
+           py::arg("q"), py::arg("degrees") = true, py::arg("threads") = 0, py::arg("out") = py::none())
       .def("solve", &solve, "One posture's static optimisation as a dict (sinew.Model.solve).", py::arg("q"), py::arg("degrees") = true, py::arg("strict") = false,
            py::arg("torques") = std::map<std::string, double>{}, py::arg("hand_load") = py::none(),
            py::arg("hand_moment") = py::none(), py::arg("weights") = py::none(), py::arg("stability") = true,

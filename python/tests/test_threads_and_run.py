@@ -36,6 +36,13 @@ def test_evaluate_many_threads_identical(model):
     two = model.evaluate_many(q, threads=2)
     for key in one:
         assert np.array_equal(one[key], two[key], equal_nan=key != "valid"), key
+    # Written over a previous result: the same arrays, the same numbers.
+    again = model.evaluate_many(q, threads=2, out=two)
+    assert all(again[key] is two[key] for key in two)
+    for key in one:
+        assert np.array_equal(one[key], again[key], equal_nan=key != "valid"), key
+    with pytest.raises(sinew.InputError, match=r"out\[q\]"):
+        model.evaluate_many(q[:10], out=two)
 
 
 def test_run_input_errors(model, examples, tmp_path):
