@@ -20,6 +20,11 @@ foreach(area ${SINEW_TEST_AREAS})
         SINEW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
         SINEW_CLI="$<TARGET_FILE:sinew>")
       add_dependencies(test_${area} sinew)
+      # The programs' own code is light (the engine they call is built optimised): -O1, and GoogleTest
+      # and Eigen parsed once per program instead of once per file.
+      # (GCC 12 warns of std::string copies at -O1 as out of bounds or overflowing, falsely.)
+      target_compile_options(test_${area} PRIVATE -O1 -Wno-array-bounds -Wno-stringop-overflow)
+      target_precompile_headers(test_${area} PRIVATE <gtest/gtest.h> <Eigen/Core>)
       gtest_discover_tests(test_${area} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${area})
     endif()
   endif()

@@ -106,10 +106,20 @@ TEST(CliInput, EverySubcommandHasABaseInvocation) {
   for (const std::string& c : commands) EXPECT_TRUE(bases().count(c)) << "no base invocation for " << c << ": add one";
 }
 
+// Bad values tried per option: all of them, or under the sanitizers (whose every run of the
+// command costs some 10x) every third, shifted from option to option so that each kind of bad
+// value still meets several options.
+#ifdef __SANITIZE_ADDRESS__
+constexpr size_t kBadValueStride = 3;
+#else
+constexpr size_t kBadValueStride = 1;
+#endif
+
 TEST(CliInput, EveryNumericOptionRefusesWhatIsNotAFiniteNumberInItsBounds) {
   const std::vector<NumericOption> options = numeric_options();
   ASSERT_GE(options.size(), 10u);
   std::mt19937 rng(31);
+  size_t shift = 0;
   for (const NumericOption& o : options) {
     std::vector<std::string> bad{"nan", "-nan", "inf", "-inf", "1e999", "-1e999", "abc", "0x10", "1,5", "", " 7", "--"};
     for (int k = 0; k < 3; ++k) {  // random junk around a number
@@ -126,7 +136,8 @@ TEST(CliInput, EveryNumericOptionRefusesWhatIsNotAFiniteNumberInItsBounds) {
         bad.push_back(text);
       }
     }
-    for (const std::string& value : bad) {
+    for (size_t i = shift++ % kBadValueStride; i < bad.size(); i += kBadValueStride) {
+      const std::string& value = bad[i];
       const CliRun r = run(with_option(bases().at(o.command), o.name, value));
       EXPECT_EQ(r.status, kInputError) << o.command << " " << o.name << " '" << value << "': " << r.output;
       EXPECT_NE(r.output.find("field '" + o.name + "'"), std::string::npos)

@@ -94,7 +94,7 @@ TEST(ModelWriter, DefaultModelReadsBackEqual) {
 TEST(ModelWriter, AnyTextReadsBackAsWritten) {
   Model m = load_default_model();
   const std::vector<std::string> texts = {"true", "null", "~", "1.5", "0x10", "y", "a: b", "x #y", "tab\there", "quote\"d",
-                                          "back\\slash", "\xc3\xbcn\xc3\xafcode", "", " leading space", "[bracket",
+                                          "back\\slash", "\xc3\xbcn\xc3\xaf" "code", "", " leading space", "[bracket",
                                           "-dash", "line\nbreak", "bell\x07", "'single'", "{brace}", "a,b", "*star", "&amp",
                                           "!tag", "%percent", "@at", "`tick", "trailing "};
   m.import_notes = texts;
