@@ -63,13 +63,14 @@ const Files& files(const Model& model) {
   return f;
 }
 
-void run(benchmark::State& state, bool solve, bool reactions = false) {
+void run(benchmark::State& state, bool solve, bool reactions = false, bool stability = true) {
   const Model model = load_default_model();
   const Files& in = files(model);
   const std::string out = temp_path("out.sto");
   RunSettings settings;
   settings.threads = static_cast<int>(state.range(0));
   settings.reactions = reactions;
+  settings.stability = stability;
   long infeasible = 0;
   for (auto _ : state) {
     const Motion motion = motion_from_table(model, read_table(in.motion), AngleUnit::degrees);
@@ -95,9 +96,14 @@ void run(benchmark::State& state, bool solve, bool reactions = false) {
   std::filesystem::remove(out);
 }
 
-// Posture, wrapping, moment arms, torques, Σa² solve, activations and forces written.
+// Posture, wrapping, moment arms, torques, Σa² solve with glenohumeral stability, activations and
+// forces written.
 void BM_RunWithSolve(benchmark::State& state) { run(state, true); }
 BENCHMARK(BM_RunWithSolve)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same without glenohumeral stability (the seed's problem): the baseline of the one above.
+void BM_RunWithSolveNoStability(benchmark::State& state) { run(state, true, false, false); }
+BENCHMARK(BM_RunWithSolveNoStability)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The same, also computing and writing every joint's reaction (38 more columns).
 void BM_RunWithSolveAndReactions(benchmark::State& state) { run(state, true, true); }

@@ -19,6 +19,12 @@ void LoadOptions::add_to(CLI::App& command) {
   command.add_option("--hand-load", hand_load, "Force at the hand, N, world frame: fx,fy,fz (e.g. 0,-50,0)");
   command.add_option("--hand-moment", hand_moment, "Moment on the hand, N·m, world frame: mx,my,mz");
   no_weights_option = command.add_flag("--no-weights", no_weights, "With a hand load: leave out the segment weights");
+  add_equilibrium_to(command);
+  add_axes_to(command);
+  add_cost_to(command);
+}
+
+void LoadOptions::add_equilibrium_to(CLI::App& command) {
   command.add_flag("--no-stability", no_stability,
                    "Leave out glenohumeral stability (the GH force kept inside the glenoid cone; on by "
                    "default when the model has a glenoid)");
@@ -30,13 +36,11 @@ void LoadOptions::add_to(CLI::App& command) {
       "--balance-sc-y", balance_sc_y,
       "With the girdle in equilibrium: balance the clavicle's axial rotation (SC.y) as well, which the "
       "default model's muscles manage in about a third of postures (by default SC carries it, as the ligaments do)");
-  add_axes_to(command);
-  add_cost_to(command);
 }
 
 void LoadOptions::add_axes_to(CLI::App& command) {
-  axes_option = command.add_option("--axes", axes, "Constrained joint axes (default SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR; `pose` balances the whole girdle "
-                               "instead unless --seven-axes)");
+  axes_option = command.add_option("--axes", axes, "Constrained joint axes (default: the whole girdle in equilibrium, or with --seven-axes "
+                               "SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR)");
 }
 
 void LoadOptions::add_cost_to(CLI::App& command) {

@@ -35,6 +35,8 @@ struct LoadOptions {
 
   void add_to(CLI::App& command);
   void add_axes_to(CLI::App& command);  // --axes alone (part of add_to)
+  // --no-stability, --seven-axes, --balance-sc-y alone (part of add_to)
+  void add_equilibrium_to(CLI::App& command);
   void add_cost_to(CLI::App& command);  // --cost and --exponent alone (part of add_to)
   bool requested() const { return !torques.empty() || !hand_load.empty() || !hand_moment.empty(); }
   // Refuses criterion options when nothing is to be solved (`loads_given` says whether

@@ -27,24 +27,6 @@ struct PoseOptions {
   bool json = false;
 };
 
-std::string format_stability(const Model& model) {
-  char text[200];
-  std::snprintf(text, sizeof text,
-                "glenohumeral stability: on (GH force inside a %d-sided cone inscribed in the %.2f x %.2f deg "
-                "glenoid ellipse, %.2f deg short of it at most; --no-stability for none)",
-                glenoid_polygon_sides, model.glenoid.half_angle_y * 180.0 / M_PI, model.glenoid.half_angle_z * 180.0 / M_PI,
-                polygon_angular_error(model.glenoid, glenoid_polygon_sides) * 180.0 / M_PI);
-  return text;
-}
-
-std::string format_girdle(const Model& model, const GirdleEquilibrium& girdle) {
-  const bool sc_y = std::find(girdle.axes.begin(), girdle.axes.end(), model.coordinate_index("SC.y")) != girdle.axes.end();
-  return std::string("girdle in equilibrium: ") + (sc_y ? "SC" : "SC (but about SC.y, which the joint carries)") +
-         " and AC balanced about every axis, the thorax pressing on the scapula at TS and AI (their forces from the " +
-         model.coordinates[girdle.pivot[0]].name + " and " + model.coordinates[girdle.pivot[1]].name +
-         " balance); --seven-axes for the seed's problem";
-}
-
 // kExitSuccess: solved or nothing asked; kExitUnsolved: the torques are infeasible or the solver failed.
 int run_pose(const GlobalOptions& global, const PoseOptions& options) {
   Model model = load_model_or_default(global.model_file);
@@ -73,16 +55,8 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
   const std::vector<int>& axes = solver.axes();
   ActivationReport report;
   report.axes = axes;
-  if (solver.balanced())
-    report.girdle = format_girdle(model, *solver.girdle());
-  else if (solver.girdle_asked())
-    report.girdle = "girdle in equilibrium: not applied (not yet solved with this cost; --cost sum_squares, or "
-                    "sum_power/stress with an exponent up to 3): the seed's seven axes";
-  if (solver.stable())
-    report.stability = format_stability(model);
-  else if (model.glenoid.enabled && !options.loads.no_stability)
-    report.stability = "glenohumeral stability: not applied (not yet solved with this cost; --cost sum_squares, "
-                       "or sum_power/stress with an exponent up to 3)";
+  report.girdle = describe_girdle(model, solver.static_optimisation());
+  report.stability = describe_stability(model, solver.static_optimisation());
   const bool solve = options.loads.requested();
   if (solve) {
     const PostureLoads loads = options.loads.posture_loads(model);

@@ -134,6 +134,13 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   RunSettings settings;
   settings.cost = criterion.cost;
   settings.exponent = criterion.exponent;
+  // As `sinew pose`: the girdle in equilibrium (with a hand load) and stability by default.
+  settings.girdle = o.criterion.girdle_equilibrium(model);
+  settings.balance_clavicle_axial = o.criterion.balance_sc_y;
+  settings.stability = !o.criterion.no_stability;
+  if (torques && (given(o.criterion.seven_axes_option) || given(o.criterion.balance_sc_y_option)))
+    throw InputError("", 0, given(o.criterion.seven_axes_option) ? "--seven-axes" : "--balance-sc-y",
+                     "torques from a file are solved about their own axes; the girdle's equilibrium is for --hand-load");
   settings.lengths = o.lengths;
   settings.moment_arms = o.moment_arms;
   settings.reactions = o.reactions;
@@ -207,6 +214,7 @@ void add_run_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_option("--out", o->out, "Results table; .sto (OpenSim) or .csv by extension")->required();
   o->criterion.add_axes_to(*cmd);
   o->criterion.add_cost_to(*cmd);
+  o->criterion.add_equilibrium_to(*cmd);
   cmd->add_flag("--moment-arms", o->moment_arms, "Also write every line's moment arms, m");
   cmd->add_flag("--lengths", o->lengths, "Also write every line's length, m");
   cmd->add_flag("--reactions", o->reactions,

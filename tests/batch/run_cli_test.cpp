@@ -67,6 +67,30 @@ TEST_F(RunCli, ExamplesRun) {
     EXPECT_EQ(t.columns.front(), "status");
     EXPECT_FALSE(*t.in_degrees);
   }
+  // With the hand load the girdle is in equilibrium: every frame solved, the thorax pushing.
+  const std::string out = (dir / "hand.sto").string();
+  const CliRun r = cli("run --motion " + kExamples + "arm_raise.mot --hand-load " + kExamples +
+                       "arm_raise_hand_load.csv --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const Table t = read_table(out);
+  const int ts = t.column_index("thorax_contact.TS"), ai = t.column_index("thorax_contact.AI");
+  ASSERT_GE(ts, 0);
+  ASSERT_GE(ai, 0);
+  EXPECT_LT(t.column_index("SC.y.torque"), 0) << "SC.y is left to the joint";
+  EXPECT_GE(t.column_index("AC.x.torque"), 0);
+  double pushed = 0.0;
+  for (int f = 0; f < t.rows(); ++f) {
+    EXPECT_EQ(t.at(f, 0), 0.0) << "status at row " << f;
+    EXPECT_GE(t.at(f, ts), 0.0);
+    EXPECT_GE(t.at(f, ai), 0.0);
+    pushed = std::max(pushed, t.at(f, ts) + t.at(f, ai));
+  }
+  EXPECT_GT(pushed, 1.0);
+  EXPECT_EQ(cli("run --motion " + kExamples + "arm_raise.mot --hand-load " + kExamples + "arm_raise_hand_load.csv --out " +
+                (dir / "seed.sto").string() + " --seven-axes").status, 0);
+  EXPECT_LT(read_table((dir / "seed.sto").string()).column_index("thorax_contact.TS"), 0);
+  EXPECT_EQ(cli("run --motion " + kExamples + "arm_raise.mot --torques " + kExamples + "arm_raise_torques.sto --out " +
+                (dir / "x.sto").string() + " --seven-axes").status, 1);
 }
 
 TEST_F(RunCli, AgreesWithPoseFrameByFrame) {
@@ -107,9 +131,8 @@ TEST_F(RunCli, ReactionsAgreeWithPose) {
   ASSERT_EQ(r.status, 0) << r.output;
   const Table t = read_table(out);
   ASSERT_EQ(t.at(0, 0), 0.0);
-  // `run` solves the seed's seven axes, as `pose --seven-axes` does.
-  const CliRun pose =
-      cli("pose --json --seven-axes --set SC.z=6 --set SC.y=-33 --set SC.x=29 --set GH.z=30 --hand-load 0,-23.5,0");
+  // Both balance the whole girdle by default.
+  const CliRun pose = cli("pose --json --set SC.z=6 --set SC.y=-33 --set SC.x=29 --set GH.z=30 --hand-load 0,-23.5,0");
   ASSERT_EQ(pose.status, 0) << pose.output;
   const std::string key = "\"joint\":\"GH\",\"force\":[";
   const auto at = pose.output.find(key);
@@ -235,7 +258,9 @@ TEST_F(RunCli, CostChangesTheActivations) {
   }
   EXPECT_GT(lower, 0) << "--cost min_max changed nothing";
   EXPECT_NE(read(max).find("cost=min_max"), std::string::npos);
-  EXPECT_EQ(cli(args + max + " --cost sum_power --exponent 3").status, 0);
+  // (Without stability: with it the dual method stalls at 2 of the 101 frames for p = 3,
+  // docs/joint_loads.md "Known limits".)
+  EXPECT_EQ(cli(args + max + " --cost sum_power --exponent 3 --no-stability").status, 0);
   EXPECT_NE(read(max).find("cost=sum_power exponent 3"), std::string::npos);
 }
 

@@ -34,31 +34,23 @@ bool is_within(const Model& model, int body, int root) {
   return false;
 }
 
-// Everything one thread needs to compute blocks: its own Data and row buffer.
+// Everything one thread needs to compute blocks: its own Data, solver and row buffer.
 struct Worker {
-  Worker(const Model& model, const Data& fresh, const RunLayout& layout, const RunSettings& settings)
+  Worker(const Model& model, const Data& fresh, const RunLayout& layout, const RunSettings& settings,
+         const RunLoads& loads)
       : data(fresh),
         row(layout.columns.size()),
         all_torques(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()))),
-        requested(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(layout.axes.size()))),
         tensions(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.lines.size()))),
         reactions(make_joint_reactions(model)),
-        solver(layout.axes.empty() ? std::nullopt
-                                   : std::make_optional<ActivationSolver>(static_cast<int>(layout.axes.size()),
-                                                                          static_cast<int>(model.lines.size()))) {
-    make_activation_problem(model, static_cast<int>(layout.axes.size()), problem);
-    problem.cost = settings.cost;
-    problem.exponent = settings.exponent;
-  }
+        so(make_run_optimisation(model, settings, loads)) {}
   Data data;
   std::vector<double> row;
   Eigen::VectorXd all_torques;  // [n_coordinates] N·m, requested (only the axes' entries are used)
-  Eigen::VectorXd requested;    // [axes] N·m
   Eigen::VectorXd tensions;     // [lines] N, activation × F_max
   HandLoad hand;                // this frame's hand load (zero with torques)
   JointReactions reactions;     // [joints]
-  ActivationProblem problem;    // [axes x lines]: rows of data.max_torques for the constrained axes
-  std::optional<ActivationSolver> solver;  // with loads; warm-started from the previous frame of the block
+  StaticOptimisation so;        // warm-started from the previous frame of the block
 };
 
 // The torques the muscles must produce about the axes at frame f (the posture is evaluated).
@@ -79,7 +71,7 @@ void run_block(const Model& model, const Motion& motion, const RunLoads& loads, 
                RunSummary& counts) {
   // Cold start at a fixed frame: the block's results do not depend on who ran the one before.
   w.data = fresh;
-  if (w.solver) w.solver->reset_warm_start();
+  w.so.solver.reset_warm_start();
   const int first = static_cast<int>(block * kColdStartBlock);
   const int end = std::min(motion.frames(), first + kColdStartBlock);
   const int n_lines = static_cast<int>(model.lines.size());
@@ -101,32 +93,37 @@ void run_block(const Model& model, const Motion& motion, const RunLoads& loads, 
       const ActivationSolution* solution = nullptr;
       if (posture_ok) {
         requested_torques(model, loads, f, w);
-        // A = F_max × moment arm about each constrained axis (seed eq. 3.15), τ as requested.
-        fill_activation_problem(model, d, layout.axes, w.all_torques, w.problem);
-        w.requested = w.problem.torques;
-        solution = &w.solver->solve(w.problem);
+        // A = F_max × moment arm about each constrained axis (seed eq. 3.15), τ as requested, and
+        // the girdle's and the glenoid's rows.
+        solution = &solve_static_optimisation(model, d, w.all_torques, w.hand, loads.hand != nullptr, w.so);
         status = solution->status == SolveStatus::optimal      ? FrameStatus::optimal
                  : solution->status == SolveStatus::infeasible ? FrameStatus::infeasible
                                                                : FrameStatus::not_converged;
       }
-      for (Eigen::Index k = 0; k < w.requested.size(); ++k) row[c++] = posture_ok ? w.requested[k] : 0.0;
+      const Eigen::VectorXd& requested = w.so.requested;
+      for (Eigen::Index k = 0; k < requested.size(); ++k) row[c++] = posture_ok ? requested[k] : 0.0;
       // Activations of an optimal frame; of an infeasible one, those giving the nearest torques
       // (flagged by status and the failing axes); none (0) when the solver did not converge.
       const bool usable = status == FrameStatus::optimal || status == FrameStatus::infeasible;
+      const Eigen::VectorXd& max_force = w.so.problem.max_force;
       for (int i = 0; i < n_lines; ++i) row[c++] = usable ? solution->activations[i] : 0.0;
-      for (int i = 0; i < n_lines; ++i) row[c++] = usable ? solution->activations[i] * w.problem.max_force[i] : 0.0;
-      for (Eigen::Index k = 0; k < w.requested.size(); ++k) {
+      for (int i = 0; i < n_lines; ++i) row[c++] = usable ? solution->activations[i] * max_force[i] : 0.0;
+      for (Eigen::Index k = 0; k < requested.size(); ++k) {
         bool failing = false;
         if (status == FrameStatus::infeasible)
           for (const int a : solution->failing_axes) failing = failing || a == k;
         row[c++] = failing;
       }
+      // The thorax's push at TS and AI of an optimal frame.
+      const ThoraxContact* contact = status == FrameStatus::optimal ? thorax_contact(w.so, *solution) : nullptr;
+      if (layout.contact)
+        for (int k = 0; k < 2; ++k) row[c++] = contact ? contact->forces[k].norm() : 0.0;
       if (layout.reactions) {
         // The reactions of the written tensions against the loads the torques came from: the
         // hand load and the weights with a hand load, nothing else with torques from a file.
         if (usable) {
-          w.tensions = solution->activations.cwiseProduct(w.problem.max_force);
-          compute_joint_reactions(model, d, w.tensions, w.hand, loads.hand != nullptr, w.reactions);
+          w.tensions = solution->activations.cwiseProduct(max_force);
+          compute_joint_reactions(model, d, w.tensions, w.hand, loads.hand != nullptr, w.reactions, contact);
         }
         for (const JointReaction& r : w.reactions.joints) {
           for (int k = 0; k < 3; ++k) row[c++] = usable ? r.force[k] : 0.0;
@@ -187,11 +184,15 @@ RunLayout make_run_layout(const Model& model, const RunSettings& settings, const
       layout.columns.push_back(model.coordinates[q].name);
     }
   if (loads.any()) {
-    layout.axes = loads.torques ? loads.torques->axes : loads.axes;
+    const StaticOptimisation so = make_run_optimisation(model, settings, loads);
+    layout.axes = so.axes;
+    layout.contact = so.girdle;
     for (const int q : layout.axes) layout.columns.push_back(model.coordinates[q].name + ".torque");
     for (const auto& l : model.lines) layout.columns.push_back(l.name + ".activation");
     for (const auto& l : model.lines) layout.columns.push_back(l.name + ".force");
     for (const int q : layout.axes) layout.columns.push_back(model.coordinates[q].name + ".failing");
+    if (layout.contact)
+      for (const char* point : {"TS", "AI"}) layout.columns.push_back(std::string("thorax_contact.") + point);
     layout.reactions = settings.reactions;
     if (layout.reactions) {
       for (const Joint& j : model.joints)
@@ -214,6 +215,19 @@ RunLayout make_run_layout(const Model& model, const RunSettings& settings, const
           layout.columns.push_back(model.lines[i].name + ".moment_arm." + model.coordinates[q].name);
         }
   return layout;
+}
+
+StaticOptimisation make_run_optimisation(const Model& model, const RunSettings& settings, const RunLoads& loads) {
+  StaticOptimisationSettings o;
+  o.cost = settings.cost;
+  o.exponent = settings.exponent;
+  o.girdle = settings.girdle && !loads.torques;
+  o.balance_clavicle_axial = settings.balance_clavicle_axial;
+  o.stability = settings.stability;
+  if (!(o.girdle && has_girdle_equilibrium(model))) o.axes = loads.torques ? loads.torques->axes : loads.axes;
+  Data probe = make_data(model);
+  evaluate(model, probe);
+  return make_static_optimisation(model, probe, o);
 }
 
 void evaluate_frame(const Model& model, const Motion& motion, int f, Data& data) {
@@ -255,7 +269,7 @@ RunSummary run_blocks(const Model& model, const Motion& motion, const RunLoads& 
   std::exception_ptr failure;
 
   auto work = [&] {
-    Worker w(model, fresh, layout, settings);
+    Worker w(model, fresh, layout, settings, loads);
     BlockOutput output;
     while (true) {
       long block = 0;

@@ -22,6 +22,7 @@
 #include "sinew/model/model.hpp"
 #include "sinew/optimisation/model_problem.hpp"  // default_constrained_axes
 #include "sinew/optimisation/problem.hpp"
+#include "sinew/optimisation/static_optimisation.hpp"
 
 namespace sinew {
 
@@ -44,6 +45,12 @@ struct RunSettings {
   int threads = 1;
   Cost cost = Cost::sum_squares;  // the criterion of the activation solve (seed eq. 3.11 by default)
   double exponent = 2.0;          // p of sum_power, n of stress
+  // As `sinew pose` (optimisation/static_optimisation.hpp), where the model and the criterion
+  // allow: the girdle in equilibrium with the thorax contact (with a hand load; torques from a
+  // file keep their own axes), SC.y balanced too if asked, glenohumeral stability.
+  bool girdle = true;
+  bool balance_clavicle_axial = false;
+  bool stability = true;
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. by SIGINT) to stop early
 };
 
@@ -52,7 +59,8 @@ struct RunSettings {
 struct RunLoads {
   const TorqueSeries* torques = nullptr;
   const HandLoadSeries* hand = nullptr;
-  std::vector<int> axes;  // constrained axes (Model::coordinates indices); the torques' own if given
+  std::vector<int> axes;  // constrained axes (Model::coordinates indices) where the girdle's do not
+                          // apply; the torques' own if given
   bool any() const { return torques || hand; }
 };
 
@@ -61,10 +69,15 @@ struct RunLayout {
   std::vector<std::string> columns;
   std::vector<int> solved;                       // coordinates solved per frame (AC), rad
   std::vector<int> axes;                         // constrained axes: requested torque columns
+  bool contact = false;                          // thorax-contact columns (the girdle in equilibrium)
   std::vector<std::pair<int, int>> moment_arms;  // (coordinate, line) of each moment-arm column
   bool reactions = false;                        // joint-reaction columns (settings.reactions with loads)
 };
 RunLayout make_run_layout(const Model& model, const RunSettings& settings, const RunLoads& loads);
+
+// The static optimisation every frame solves (its axes are the layout's), made at the model's
+// default posture, where the girdle's pivots are chosen.
+StaticOptimisation make_run_optimisation(const Model& model, const RunSettings& settings, const RunLoads& loads);
 
 // Whether a line crosses a coordinate: its path has points on both sides of the joint.
 bool line_crosses(const Model& model, int line, int coordinate);

@@ -38,15 +38,22 @@ void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem,
   stacked_b_ = stacked_row_.cwiseProduct(stacked_rhs_);
   stacked_units_ = stacked_row_.cwiseInverse();
   h_ = kappa_.cwiseProduct(upper_);
-  const bool warm = stable_warm_exponent_ == p;
-  if (warm) stacked_mu_ = stacked_nu_.cwiseQuotient(stacked_row_);
-  const DualStatus status = stable_newton_.solve(stacked_scaled_, stacked_b_, p, h_, warm, stacked_mu_, y_);
-  solution_.iterations = stable_newton_.iterations();
-  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
-  stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_);
-  stable_warm_exponent_ = status == DualStatus::converged ? p : 0.0;
-  if (status != DualStatus::infeasible && check_with_inequalities(problem, p, log_scale)) return;
-  stable_warm_exponent_ = 0.0;
+  // Warm from the last solve's multipliers when it had this exponent; a warm start that ends
+  // unsolved is retried cold once (a frame loop's previous active set can lead the projected
+  // Newton steps astray where a cold start converges: examples/arm_raise at t = 0.6 s).
+  DualStatus status = DualStatus::stalled;
+  solution_.iterations = 0;
+  for (bool warm = stable_warm_exponent_ == p;; warm = false) {
+    if (warm) stacked_mu_ = stacked_nu_.cwiseQuotient(stacked_row_);
+    status = stable_newton_.solve(stacked_scaled_, stacked_b_, p, h_, warm, stacked_mu_, y_);
+    solution_.iterations += stable_newton_.iterations();
+    solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
+    stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_);
+    stable_warm_exponent_ = status == DualStatus::converged ? p : 0.0;
+    if (status != DualStatus::infeasible && check_with_inequalities(problem, p, log_scale)) return;
+    stable_warm_exponent_ = 0.0;
+    if (!warm) break;
+  }
 
   // Unsolved. A Farkas ray of the stacked system (inequality part of one sign) proves that no
   // box activation meets both; then whether the torques alone are within reach says which.

@@ -6,8 +6,10 @@
 // (loads/girdle_equilibrium.hpp); the glenohumeral stability rows where the model has a glenoid
 // (loads/glenoid_stability.hpp) — both where the cost is solved with inequalities; the feasible
 // range of every axis (feasible_range.hpp); and, when optimal, the joint reactions of the solved
-// tensions (loads/joint_reactions.hpp). Made for one evaluated posture (the girdle's rows
-// depend on it); solve() may be called again for other loads at that posture.
+// tensions (loads/joint_reactions.hpp). The problem itself is static_optimisation.hpp's, which
+// `sinew run` solves frame by frame; this adds what one posture's report needs. Made for one
+// evaluated posture (the girdle's pivots are chosen there); solve() may be called again for
+// other loads, or at other postures.
 #include <memory>
 #include <string>
 #include <utility>
@@ -24,6 +26,7 @@
 #include "sinew/optimisation/activation_solver.hpp"
 #include "sinew/optimisation/feasible_range.hpp"
 #include "sinew/optimisation/problem.hpp"
+#include "sinew/optimisation/static_optimisation.hpp"
 
 namespace sinew {
 
@@ -45,11 +48,6 @@ struct PostureSolveOptions {
   std::vector<int> axes;      // the constrained axes when the girdle is not balanced
 };
 
-// Whether the cost is solved with inequality rows (stability, the girdle's contact): the
-// dual method's costs (sum_squares, force_ratio_squared, and sum_power or stress with
-// 1 < p <= ActivationSolverSettings::dual_exponent_limit).
-bool stability_supported(Cost cost, double exponent);
-
 // The criterion's derived magnitudes for this model's muscles (optimisation/problem_limits.hpp):
 // "" when fine, else what is wrong.
 std::string check_cost_magnitudes(const Model& model, Cost cost, double exponent);
@@ -57,27 +55,30 @@ std::string check_cost_magnitudes(const Model& model, Cost cost, double exponent
 class PostureSolver {
  public:
   PostureSolver(const Model& model, const Data& data, const PostureSolveOptions& options);
+  PostureSolver(const PostureSolver&) = delete;  // points into its own workspace
+  PostureSolver& operator=(const PostureSolver&) = delete;
 
   // Solves at the evaluated posture in `data`. False when the girdle's contact forces are not
   // determined at this posture (indeterminate() says why): nothing is solved.
   bool solve(const Model& model, const Data& data, const PostureLoads& loads);
 
-  bool stable() const { return stable_; }           // stability rows applied
-  bool balanced() const { return balanced_; }       // the girdle in equilibrium
-  bool girdle_asked() const { return girdle_asked_; }  // asked for (not applied with this cost unless balanced)
-  const std::vector<int>& axes() const { return axes_; }
-  const GirdleEquilibrium* girdle() const { return girdle_.get(); }
+  bool stable() const { return so_.stability; }          // stability rows applied
+  bool balanced() const { return so_.girdle; }           // the girdle in equilibrium
+  bool girdle_asked() const { return girdle_asked_; }    // asked for (not applied with this cost unless balanced)
+  const std::vector<int>& axes() const { return so_.axes; }
+  const GirdleEquilibrium* girdle() const { return so_.girdle ? &*so_.girdle_equilibrium : nullptr; }
   // Whether an explicit torque about coordinate c is part of the problem: an axis, or one of
   // the girdle's pivots (whose balance gives the contact forces).
   bool accepts_torque(int c) const;
 
-  const ActivationProblem& problem() const { return problem_; }
-  const ActivationSolution& solution() const { return solver_.solution(); }
+  const StaticOptimisation& static_optimisation() const { return so_; }
+  const ActivationProblem& problem() const { return so_.problem; }
+  const ActivationSolution& solution() const { return *solution_; }
   // [axes] N·m, the torques as asked about each axis (the problem's right-hand sides plus the
   // girdle rows' contact share).
-  const Eigen::VectorXd& requested() const { return requested_; }
-  // [axes] the girdle rows' contact share of the requested torques, or empty without the girdle.
-  const Eigen::VectorXd& offsets() const { return offsets_; }
+  const Eigen::VectorXd& requested() const { return so_.requested; }
+  // [axes] the girdle rows' contact share of the requested torques (zero without the girdle).
+  const Eigen::VectorXd& offsets() const { return so_.offsets; }
   // Feasible range of every axis, in the torques as asked.
   const std::vector<AxisRange>& ranges() const { return ranges_shown_; }
   // Infeasible only because of the inequality rows: why (dislocation, lift-off); "" otherwise.
@@ -87,23 +88,19 @@ class PostureSolver {
   // Joint reactions of the solved tensions against the loads and, with the girdle, the thorax
   // contact; valid when reacted().
   const JointReactions& reactions() const { return reactions_; }
-  const ThoraxContact* contact() const { return reacted_ && balanced_ ? &girdle_->contact : nullptr; }
+  const ThoraxContact* contact() const { return contact_; }
   bool reacted() const { return reacted_; }
 
  private:
-  bool girdle_asked_, inequalities_, balanced_, stable_;
-  std::unique_ptr<GirdleEquilibrium> girdle_;
-  std::vector<int> axes_;
-  int contact_rows_, rows_;
-  ActivationProblem problem_;
-  ActivationSolver solver_;
+  bool girdle_asked_;
+  StaticOptimisation so_;
+  const ActivationSolution* solution_;
   FeasibleRanges ranges_;
   std::vector<AxisRange> ranges_shown_;
-  std::unique_ptr<GlenoidStability> stability_;
   JointReactions reactions_;
   Eigen::VectorXd torques_;  // [n_coordinates] N·m, requested
-  Eigen::VectorXd requested_, offsets_;
   std::string infeasible_cause_, indeterminate_;
+  const ThoraxContact* contact_ = nullptr;
   bool reacted_ = false;
 };
 

@@ -1,0 +1,164 @@
+#include "sinew/optimisation/static_optimisation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sinew/optimisation/model_problem.hpp"
+
+namespace sinew {
+
+bool stability_supported(Cost cost, double exponent) {
+  switch (cost) {
+    case Cost::sum_squares:
+    case Cost::force_ratio_squared: return true;
+    case Cost::sum_power:
+    case Cost::stress: return exponent > 1.0 && exponent <= ActivationSolverSettings{}.dual_exponent_limit;
+    case Cost::min_max: return false;
+  }
+  return false;
+}
+
+namespace {
+int rows_of(bool girdle, bool stability, const Model& model) {
+  return (girdle ? girdle_contact_rows : 0) + (stability ? glenoid_stability_rows(model) : 0);
+}
+
+// The solver sized for the problem's axes and rows (a helper so that the member initialises in order).
+ActivationSolver sized_solver(const Model& model, const std::vector<int>& axes, int rows) {
+  return ActivationSolver(static_cast<int>(axes.size()), static_cast<int>(model.lines.size()), rows);
+}
+}  // namespace
+
+StaticOptimisation make_static_optimisation(const Model& model, const Data& data,
+                                            const StaticOptimisationSettings& settings) {
+  const bool inequalities = stability_supported(settings.cost, settings.exponent);
+  const bool girdle_asked = settings.girdle && has_girdle_equilibrium(model);
+  const bool stability_asked = settings.stability && model.glenoid.enabled;
+  const bool girdle = girdle_asked && settings.axes.empty() && inequalities;
+  const bool stability = stability_asked && inequalities;
+  std::optional<GirdleEquilibrium> equilibrium;
+  if (girdle) equilibrium = make_girdle_equilibrium(model, data, 0, settings.balance_clavicle_axial);
+  std::vector<int> axes = girdle                  ? equilibrium->axes
+                          : settings.axes.empty() ? default_constrained_axes(model)
+                                                  : settings.axes;
+  const int rows = rows_of(girdle, stability, model);
+  StaticOptimisation so{girdle, stability, girdle_asked && !inequalities, stability_asked && !stability, axes,
+                        std::move(equilibrium), std::nullopt, ActivationProblem{}, sized_solver(model, axes, rows),
+                        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size())),
+                        Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size())), ActivationSolution{},
+                        ActivationProblem{}, std::nullopt};
+  const auto n_axes = static_cast<int>(axes.size());
+  make_activation_problem(model, n_axes, so.problem);
+  so.problem.cost = settings.cost;
+  so.problem.exponent = settings.exponent;
+  so.problem.inequality_matrix = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(model.lines.size()));
+  so.problem.inequality_bounds = Eigen::VectorXd::Zero(rows);
+  if (stability) so.glenoid_stability = make_glenoid_stability(model, n_axes, girdle ? girdle_contact_rows : 0);
+  so.indeterminate.status = SolveStatus::not_converged;
+  return so;
+}
+
+const ActivationSolution& solve_static_optimisation(const Model& model, const Data& data,
+                                                    const Eigen::VectorXd& torques, const HandLoad& hand,
+                                                    bool weights, StaticOptimisation& so) {
+  fill_activation_problem(model, data, so.axes, torques, so.problem);
+  if (so.girdle) {
+    GirdleEquilibrium& g = *so.girdle_equilibrium;
+    if (!fill_girdle_equilibrium(model, data, torques, g, so.problem)) {
+      char text[240];
+      std::snprintf(text, sizeof text,
+                    "the thorax contact forces are not determined at this posture: the %s and %s balance sees "
+                    "them through a matrix of conditioning %.2g (below %.0e); --seven-axes solves without them",
+                    model.coordinates[g.pivot[0]].name.c_str(), model.coordinates[g.pivot[1]].name.c_str(),
+                    g.conditioning, kGirdlePivotConditioning);
+      so.indeterminate.reason = text;
+      so.requested = so.problem.torques;
+      return so.indeterminate;
+    }
+    so.offsets = g.row_offsets;
+  }
+  if (so.stability) fill_glenoid_stability(model, data, hand, weights, *so.glenoid_stability, so.problem);
+  so.requested = so.problem.torques + so.offsets;
+  return so.solver.solve(so.problem);
+}
+
+const ThoraxContact* thorax_contact(StaticOptimisation& so, const ActivationSolution& solution) {
+  if (!so.girdle || solution.status != SolveStatus::optimal) return nullptr;
+  thorax_contact_forces(*so.girdle_equilibrium, solution.activations);
+  return &so.girdle_equilibrium->contact;
+}
+
+namespace {
+// Why an unstable request fails, with the nearest reachable force's angle outside the rim.
+std::string dislocation(const Model& model, StaticOptimisation& so) {
+  Eigen::VectorXd a;
+  GlenoidLoad load;
+  if (!nearest_glenoid_force(model, *so.glenoid_stability, so.problem, a, load))
+    return "the humerus would dislocate: no activations that meet the torques keep the GH force inside the glenoid";
+  char text[240];
+  if (!load.compressive)
+    std::snprintf(text, sizeof text,
+                  "the humerus would dislocate: the nearest reachable force pulls the head out of the socket "
+                  "(%.1f deg from the glenoid normal)", load.angle * 180.0 / M_PI);
+  else
+    std::snprintf(text, sizeof text,
+                  "the humerus would dislocate: the nearest reachable force points %.1f deg outside the glenoid rim "
+                  "(%.1f deg from the normal, %.0f N)",
+                  degrees_outside_rim(load), load.angle * 180.0 / M_PI, load.force.norm());
+  return text;
+}
+
+// Whether the torques are out of reach with the thorax contact compressive alone (the contact
+// rows of G; the stability rows left out).
+bool lifts_off(StaticOptimisation& so) {
+  const Eigen::Index rows = so.problem.inequality_matrix.rows();
+  so.contact_only = so.problem;
+  so.contact_only.inequality_matrix.bottomRows(rows - girdle_contact_rows).setZero();
+  so.contact_only.inequality_bounds.tail(rows - girdle_contact_rows).setOnes();
+  if (!so.contact_only_solver)
+    so.contact_only_solver.emplace(static_cast<int>(so.axes.size()), static_cast<int>(so.problem.max_force.size()),
+                                   static_cast<int>(rows));
+  const ActivationSolution& s = so.contact_only_solver->solve(so.contact_only);
+  return s.status == SolveStatus::infeasible && s.inequalities_unmet;
+}
+}  // namespace
+
+std::string inequality_cause(const Model& model, StaticOptimisation& so, const ActivationSolution& solution) {
+  if (solution.status != SolveStatus::infeasible || !solution.inequalities_unmet) return "";
+  if (so.girdle && (!so.stability || lifts_off(so)))
+    return "the scapula would lift off the thorax: no activations that meet the torques keep both guide points "
+           "(TS, AI) pressed on it";
+  if (so.stability) return dislocation(model, so);
+  return "the torques are within reach, but not with the inequalities";
+}
+
+std::string describe_girdle(const Model& model, const StaticOptimisation& so) {
+  if (so.girdle_refused)
+    return "girdle in equilibrium: not applied (not yet solved with this cost; --cost sum_squares, or "
+           "sum_power/stress with an exponent up to 3): the seed's seven axes";
+  if (!so.girdle) return "";
+  const GirdleEquilibrium& g = *so.girdle_equilibrium;
+  const bool sc_y = std::find(g.axes.begin(), g.axes.end(), model.coordinate_index("SC.y")) != g.axes.end();
+  return std::string("girdle in equilibrium: ") + (sc_y ? "SC" : "SC (but about SC.y, which the joint carries)") +
+         " and AC balanced about every axis, the thorax pressing on the scapula at TS and AI (their forces from the " +
+         model.coordinates[g.pivot[0]].name + " and " + model.coordinates[g.pivot[1]].name +
+         " balance); --seven-axes for the seed's problem";
+}
+
+std::string describe_stability(const Model& model, const StaticOptimisation& so) {
+  if (so.stability_refused)
+    return "glenohumeral stability: not applied (not yet solved with this cost; --cost sum_squares, "
+           "or sum_power/stress with an exponent up to 3)";
+  if (!so.stability) return "";
+  char text[240];
+  std::snprintf(text, sizeof text,
+                "glenohumeral stability: on (GH force inside a %d-sided cone inscribed in the %.2f x %.2f deg "
+                "glenoid ellipse, %.2f deg short of it at most; --no-stability for none)",
+                glenoid_polygon_sides, model.glenoid.half_angle_y * 180.0 / M_PI,
+                model.glenoid.half_angle_z * 180.0 / M_PI,
+                polygon_angular_error(model.glenoid, glenoid_polygon_sides) * 180.0 / M_PI);
+  return text;
+}
+
+}  // namespace sinew

@@ -1,0 +1,92 @@
+#pragma once
+// Static optimisation of one evaluated posture (SPEC §4, §10), as `sinew pose`, `sinew run` and
+// the library's users do it: the constrained axes, the girdle in equilibrium with the thorax
+// contact (loads/girdle_equilibrium.hpp) and glenohumeral stability (loads/glenoid_stability.hpp)
+// where the model has them and the criterion allows, assembled into one activation problem and
+// solved. Made once per model and settings; solving allocates nothing, and warm-starts from the
+// previous solve.
+//
+//   StaticOptimisation so = make_static_optimisation(model, data, settings);  // data evaluated
+//   static_torques(model, data, hand, weights, torques);
+//   const ActivationSolution& s = solve_static_optimisation(model, data, torques, hand, weights, so);
+//   compute_joint_reactions(model, data, tensions, hand, weights, reactions, thorax_contact(so, s));
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sinew/loads/girdle_equilibrium.hpp"
+#include "sinew/loads/glenoid_stability.hpp"
+#include "sinew/loads/static_torques.hpp"
+#include "sinew/model/data.hpp"
+#include "sinew/model/model.hpp"
+#include "sinew/optimisation/activation_solver.hpp"
+#include "sinew/optimisation/problem.hpp"
+
+namespace sinew {
+
+struct StaticOptimisationSettings {
+  Cost cost = Cost::sum_squares;
+  double exponent = 2.0;                // p of sum_power, n of stress
+  std::vector<int> axes;                // explicit constrained axes (no girdle equilibrium then);
+                                        // empty: the girdle's rows, or the seed's axes
+  bool girdle = true;                   // the girdle in equilibrium, where the model has the contact
+  bool balance_clavicle_axial = false;  // with it, SC.y balanced too
+  bool stability = true;                // glenohumeral stability, where the model has a glenoid
+};
+
+// Whether the cost is solved with inequality rows (stability, the girdle's contact): the dual
+// method's costs (sum_squares, force_ratio_squared, and sum_power or stress with
+// 1 < p <= ActivationSolverSettings::dual_exponent_limit).
+bool stability_supported(Cost cost, double exponent);
+
+struct StaticOptimisation {
+  // What is applied: the settings, as far as the model and the criterion allow.
+  bool girdle = false;
+  bool stability = false;
+  bool girdle_refused = false;     // asked and the model has the contact, but the criterion cannot
+                                   // take it (the seed's axes are solved instead)
+  bool stability_refused = false;  // the same for stability
+  std::vector<int> axes;           // the problem's rows (Model::coordinates indices)
+  std::optional<GirdleEquilibrium> girdle_equilibrium;
+  std::optional<GlenoidStability> glenoid_stability;
+  ActivationProblem problem;
+  ActivationSolver solver;
+  Eigen::VectorXd requested;       // [axes] N·m, the torques as asked about each axis
+  Eigen::VectorXd offsets;         // [axes] N·m, requested − problem.torques (the girdle rows'
+                                   // contact share; zero without the girdle)
+  ActivationSolution indeterminate;  // returned when the contact forces are not determined
+  // Workspace of the lift-off check (inequality_cause).
+  ActivationProblem contact_only;
+  std::optional<ActivationSolver> contact_only_solver;
+};
+
+// Chooses what applies, the axes and the girdle's pivots (at the posture in `data`, evaluated).
+StaticOptimisation make_static_optimisation(const Model& model, const Data& data,
+                                            const StaticOptimisationSettings& settings);
+
+// Fills the problem for the evaluated posture in `data` and solves it. `torques` [n_coordinates]
+// N·m: what the muscles must produce about each coordinate (e.g. static_torques of `hand` and,
+// if `weights`, the segment weights, plus any torques asked); `hand` and `weights` name the loads
+// the stability rows see. When the thorax contact forces are not determined at this posture the
+// result is so.indeterminate (not_converged, with the reason). Allocation-free.
+const ActivationSolution& solve_static_optimisation(const Model& model, const Data& data,
+                                                    const Eigen::VectorXd& torques, const HandLoad& hand,
+                                                    bool weights, StaticOptimisation& so);
+
+// After an optimal solve with the girdle in equilibrium: the contact forces (written into
+// so.girdle_equilibrium->contact), for compute_joint_reactions. Null otherwise.
+const ThoraxContact* thorax_contact(StaticOptimisation& so, const ActivationSolution& solution);
+
+// Why an infeasible solve with the torques in reach failed (solution.inequalities_unmet):
+// "the scapula would lift off the thorax: ..." or "the humerus would dislocate: ...". Solves
+// the contact rows alone once (not allocation-free).
+std::string inequality_cause(const Model& model, StaticOptimisation& so, const ActivationSolution& solution);
+
+// One line on how the girdle and the glenohumeral joint entered the solve, or "" where they
+// do not apply.
+std::string describe_girdle(const Model& model, const StaticOptimisation& so);
+std::string describe_stability(const Model& model, const StaticOptimisation& so);
+
+}  // namespace sinew
