@@ -35,7 +35,7 @@ void LoadOptions::add_equilibrium_to(CLI::App& command) {
   balance_sc_y_option = command.add_flag(
       "--balance-sc-y", balance_sc_y,
       "With the girdle in equilibrium: balance the clavicle's axial rotation (SC.y) as well, which the "
-      "default model's muscles manage in about a third of postures (by default SC carries it, as the ligaments do)");
+      "default model's muscles manage in under a third of postures (by default SC carries it, as the ligaments do)");
 }
 
 void LoadOptions::add_axes_to(CLI::App& command) {

@@ -80,12 +80,19 @@ TEST(GirdleEquilibrium, SolvedGirdleClosesBodyByBody) {
     Girdle g(clavicle_axial);
     ActivationSolver solver(static_cast<int>(g.girdle.axes.size()), static_cast<int>(g.model.lines.size()),
                             girdle_contact_rows);
+    // The seed's seven axes on the same draws, for the count of what each problem can hold.
+    const std::vector<int> seven = default_constrained_axes(g.model);
+    ActivationProblem plain;
+    make_activation_problem(g.model, static_cast<int>(seven.size()), plain);
+    ActivationSolver plain_solver(static_cast<int>(seven.size()), static_cast<int>(g.model.lines.size()));
     std::mt19937 rng(11);
-    int optimal = 0, lift_off = 0, tried = 0;
+    int optimal = 0, lift_off = 0, tried = 0, seven_optimal = 0;
     double worst = 0.0;
     for (int k = 0; k < 200; ++k) {
       if (!g.pose(rng, 15.0)) continue;
       ++tried;
+      fill_activation_problem(g.model, g.data, seven, g.tau, plain);
+      seven_optimal += plain_solver.solve(plain).status == SolveStatus::optimal;
       const ActivationSolution& s = solver.solve(g.problem);
       if (s.status == SolveStatus::infeasible && s.inequalities_unmet) ++lift_off;
       if (s.status != SolveStatus::optimal) continue;
@@ -104,8 +111,9 @@ TEST(GirdleEquilibrium, SolvedGirdleClosesBodyByBody) {
         worst = std::max(worst, std::abs(g.carried(c)) / torque_scale);
       }
     }
-    std::printf("%s: %d postures, %d optimal, %d lift off; largest moment left on a balanced axis %.1e of the torques\n",
-                clavicle_axial ? "SC.y balanced" : "SC.y free", tried, optimal, lift_off, worst);
+    std::printf("%s: %d postures, %d optimal, %d lift off (the seed's seven axes: %d optimal); largest moment left "
+                "on a balanced axis %.1e of the torques\n",
+                clavicle_axial ? "SC.y balanced" : "SC.y free", tried, optimal, lift_off, seven_optimal, worst);
     EXPECT_GT(optimal, clavicle_axial ? 20 : 120);
   }
 }

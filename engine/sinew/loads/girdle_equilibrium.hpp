@@ -7,9 +7,10 @@
 // The seed balances SC about x and z only and leaves the AC moments out.
 //
 // The clavicle's axial rotation (SC.y) stays free by default, as in the seed: no line of the
-// 35 crosses SC to turn the clavicle about its long axis against the others' pull, and with SC.y
-// balanced too only 130 of 398 random postures of the default model hold their own weight
-// (371 of 398 with SC.y free; the seed's seven axes: 374). In the body the conoid and
+// 35 crosses SC to turn the clavicle about its long axis against the others' pull: over 200
+// random postures of the default model with 2.4 kg and a random hand load, 58 are solvable with
+// SC.y balanced too, 173 with SC.y free, 177 with the seed's seven axes
+// (girdle_equilibrium_test.cpp, SolvedGirdleClosesBodyByBody). In the body the conoid and
 // costoclavicular ligaments carry that moment (DAS3 and AnyBody model the conoid,
 // reference/shoulder_data.md §6); SC's reaction reports it. `balance_clavicle_axial` adds it.
 //
