@@ -48,6 +48,51 @@ TEST(FeasibleRanges, AgreeWithClp) {
   }
 }
 
+TEST(FeasibleRanges, WithInequalitiesAgreeWithClp) {
+  // G a <= g rows that the request's own activations meet (so the request stays feasible), and
+  // that cut the box: the ranges shrink, and equal CLP's with the rows as row bounds.
+  std::mt19937 rng(9);
+  constexpr int rows = 4;
+  std::normal_distribution<double> n(0.0, 1.0);
+  FeasibleRanges ranges(axes, muscles, rows), plain(axes, muscles);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(muscles), one = Eigen::VectorXd::Ones(muscles);
+  int narrower = 0;
+  for (int k = 0; k < 20; ++k) {
+    const test::RandomProblem p = test::random_feasible(rng, axes, muscles);
+    // The request's activations: the least-squares ones in the box, by IPOPT.
+    Eigen::VectorXd a0;
+    ASSERT_TRUE(test::ipopt_least_squares(p.A, p.tau, one, a0));
+    ActivationProblem problem = test::make_problem(p.A, p.tau);
+    problem.inequality_matrix.resize(rows, muscles);
+    problem.inequality_bounds.resize(rows);
+    for (int r = 0; r < rows; ++r) {
+      for (int i = 0; i < muscles; ++i) problem.inequality_matrix(r, i) = n(rng);
+      problem.inequality_bounds[r] = problem.inequality_matrix.row(r).dot(a0) + 0.1;  // a0 inside by 0.1
+    }
+    const auto& r = ranges.compute(problem);
+    const auto& q = plain.compute(p.A, p.tau);
+    Eigen::MatrixXd E(axes + rows, muscles);
+    E << p.A, problem.inequality_matrix;
+    for (int j = 0; j < axes; ++j) {
+      ASSERT_EQ(r[j].status, RangeStatus::ok) << k << " " << j;
+      Eigen::VectorXd lo(axes + rows), hi(axes + rows), x;
+      lo << p.tau, Eigen::VectorXd::Constant(rows, -1e30);
+      hi << p.tau, problem.inequality_bounds;
+      lo[j] = -1e30;
+      hi[j] = 1e30;
+      double f_max = 0.0, f_min = 0.0;
+      ASSERT_EQ(test::clp_solve(E, lo, hi, -p.A.row(j).transpose(), zero, one, x, f_max), test::ClpResult::optimal);
+      ASSERT_EQ(test::clp_solve(E, lo, hi, p.A.row(j).transpose(), zero, one, x, f_min), test::ClpResult::optimal);
+      EXPECT_NEAR(r[j].max, -f_max, clp_tolerance * (1.0 + std::abs(f_max))) << k << " " << j;
+      EXPECT_NEAR(r[j].min, f_min, clp_tolerance * (1.0 + std::abs(f_min))) << k << " " << j;
+      EXPECT_LE(r[j].max, q[j].max + 1e-9);  // the rows only take away
+      EXPECT_GE(r[j].min, q[j].min - 1e-9);
+      narrower += r[j].max < q[j].max - 1e-6 || r[j].min > q[j].min + 1e-6;
+    }
+  }
+  EXPECT_GT(narrower, 10);  // the rows bind on these draws
+}
+
 TEST(FeasibleRanges, ReportOtherAxesInfeasible) {
   std::mt19937 rng(8);
   const test::RandomProblem p = test::random_feasible(rng, 3, 10);

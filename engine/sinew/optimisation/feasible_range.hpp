@@ -3,7 +3,10 @@
 // torque the muscles can produce about it at this posture while every other axis keeps its
 // requested torque,
 //   max / min (A a)_k  s.t.  (A a)_j = τ_j for j != k,  0 <= a <= 1,
-// two LPs per axis (dense bounded simplex). Sized at construction; compute() allocates nothing.
+// two LPs per axis (dense bounded simplex), and G a <= g as well where the problem has
+// inequality rows (the girdle's contact, glenohumeral stability), through a slack column per row:
+// G a + s = g, 0 <= s <= g + Σ max(0, -G) (the most slack a box activation can leave).
+// Sized at construction; compute() allocates nothing.
 #include <vector>
 
 #include <Eigen/Core>
@@ -15,17 +18,24 @@ namespace sinew {
 
 class FeasibleRanges {
  public:
-  FeasibleRanges(int axes, int muscles);
+  // inequalities: the rows of G a <= g the problems carry (0: none).
+  FeasibleRanges(int axes, int muscles, int inequalities = 0);
 
   const std::vector<AxisRange>& compute(const Eigen::MatrixXd& torque_per_activation,
                                         const Eigen::VectorXd& torques);
+  // The problem's axes, box and inequality rows (sizes as the constructor's).
+  const std::vector<AxisRange>& compute(const ActivationProblem& problem);
   const std::vector<AxisRange>& ranges() const { return ranges_; }
   int iterations() const { return iterations_; }  // simplex pivots of the last compute()
 
  private:
   DenseLp lp_;
-  Eigen::MatrixXd others_;  // [(axes - 1) x muscles] A without row k
+  const std::vector<AxisRange>& compute(const Eigen::MatrixXd& A, const Eigen::VectorXd& tau,
+                                        const Eigen::MatrixXd* G, const Eigen::VectorXd* g);
+  int muscles_, inequalities_;
+  Eigen::MatrixXd others_;  // [(axes - 1 + inequalities) x (muscles + inequalities)] A without row k; [G I]
   Eigen::VectorXd others_tau_, cost_, start_, lower_, upper_;
+  Eigen::VectorXd start_view_;  // [cols] the start of this compute()'s LPs (DenseLp takes a VectorXd)
   std::vector<AxisRange> ranges_;
   int iterations_ = 0;
 };

@@ -34,7 +34,8 @@ PostureSolver::PostureSolver(const Model& model, const Data& data, const Posture
     : girdle_asked_(options.girdle),
       so_(make_static_optimisation(model, data, static_settings(options))),
       solution_(&so_.solver.solution()),
-      ranges_(static_cast<int>(so_.axes.size()), static_cast<int>(model.lines.size())),
+      ranges_(static_cast<int>(so_.axes.size()), static_cast<int>(model.lines.size()),
+              static_cast<int>(so_.problem.inequality_matrix.rows())),
       reactions_(make_joint_reactions(model)),
       torques_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()))) {}
 
@@ -58,8 +59,9 @@ bool PostureSolver::solve(const Model& model, const Data& data, const PostureLoa
     return false;
   }
   infeasible_cause_ = inequality_cause(model, so_, *solution_);
-  // Ranges in the torques as asked: the problem's right-hand sides plus the girdle's offsets.
-  ranges_shown_ = ranges_.compute(so_.problem.torque_per_activation, so_.problem.torques);
+  // Ranges within the same constraints (the contact pressing, the GH force in the cone), in the
+  // torques as asked: the problem's right-hand sides plus the girdle's offsets.
+  ranges_shown_ = ranges_.compute(so_.problem);
   for (size_t k = 0; k < ranges_shown_.size(); ++k) {
     ranges_shown_[k].min += so_.offsets[static_cast<Eigen::Index>(k)];
     ranges_shown_[k].max += so_.offsets[static_cast<Eigen::Index>(k)];

@@ -79,7 +79,8 @@ class PostureSolver {
   const Eigen::VectorXd& requested() const { return so_.requested; }
   // [axes] the girdle rows' contact share of the requested torques (zero without the girdle).
   const Eigen::VectorXd& offsets() const { return so_.offsets; }
-  // Feasible range of every axis, in the torques as asked.
+  // Feasible range of every axis within the same constraints (box, contact, stability), in the
+  // torques as asked.
   const std::vector<AxisRange>& ranges() const { return ranges_shown_; }
   // Infeasible only because of the inequality rows: why (dislocation, lift-off); "" otherwise.
   const std::string& infeasible_cause() const { return infeasible_cause_; }
