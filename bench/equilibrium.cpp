@@ -1,0 +1,97 @@
+// The shoulder in equilibrium on the default model (optimisation/static_optimisation.hpp): a
+// warm-started solve per frame of a smooth arm raise with 2.4 kg in the hand, as `sinew run`
+// solves it, for the seed's seven axes, with glenohumeral stability, and with stability and the
+// girdle balanced on the thorax contact; and the feasible ranges of one posture with and without
+// the inequality rows. The postures are evaluated beforehand: only the solve is timed.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sinew/evaluate.hpp"
+#include "sinew/loads/static_torques.hpp"
+#include "sinew/model/load_model.hpp"
+#include "sinew/optimisation/feasible_range.hpp"
+#include "sinew/optimisation/static_optimisation.hpp"
+
+namespace {
+
+using namespace sinew;
+
+constexpr int kFrames = 64;
+
+struct Frames {
+  Model model = load_default_model();
+  std::vector<Data> data;
+  std::vector<Eigen::VectorXd> torques;
+  HandLoad hand{Vec3(0.0, -9.81 * 2.4, 0.0), Vec3::Zero()};
+  Frames() {
+    // Abduction 0-90 deg and back with the elbow at 30 deg: each frame a little from the last.
+    Data d = make_data(model);
+    const int gh = model.coordinate_index("GH.z"), uh = model.coordinate_index("UH");
+    for (int f = 0; f < kFrames; ++f) {
+      d.q[gh] = 0.5 * M_PI / 2.0 * (1.0 - std::cos(2.0 * M_PI * f / kFrames));
+      d.q[uh] = M_PI / 6.0;
+      evaluate(model, d);
+      data.push_back(d);
+      Eigen::VectorXd tau(static_cast<Eigen::Index>(model.coordinates.size()));
+      static_torques(model, d, hand, true, tau);
+      torques.push_back(tau);
+    }
+  }
+};
+
+const Frames& frames() {
+  static const Frames f;
+  return f;
+}
+
+void warm_solve(benchmark::State& state, bool stability, bool girdle) {
+  const Frames& in = frames();
+  StaticOptimisationSettings settings;
+  settings.stability = stability;
+  settings.girdle = girdle;
+  StaticOptimisation so = make_static_optimisation(in.model, in.data[0], settings);
+  int f = 0;
+  long solves = 0, optimal = 0, iterations = 0;
+  for (auto _ : state) {
+    const ActivationSolution& s = solve_static_optimisation(in.model, in.data[f], in.torques[f], in.hand, true, so);
+    benchmark::DoNotOptimize(s.activations.data());
+    optimal += s.status == SolveStatus::optimal;
+    iterations += s.iterations;
+    ++solves;
+    f = (f + 1) % kFrames;
+  }
+  state.counters["optimal_share"] = static_cast<double>(optimal) / static_cast<double>(solves);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(solves);
+  state.counters["rows"] = static_cast<double>(so.axes.size());
+  state.counters["inequalities"] = static_cast<double>(so.problem.inequality_matrix.rows());
+}
+
+void BM_WarmSevenAxes(benchmark::State& state) { warm_solve(state, false, false); }
+BENCHMARK(BM_WarmSevenAxes)->Unit(benchmark::kMicrosecond);
+void BM_WarmSevenAxesStability(benchmark::State& state) { warm_solve(state, true, false); }
+BENCHMARK(BM_WarmSevenAxesStability)->Unit(benchmark::kMicrosecond);
+void BM_WarmGirdleStability(benchmark::State& state) { warm_solve(state, true, true); }
+BENCHMARK(BM_WarmGirdleStability)->Unit(benchmark::kMicrosecond);
+
+void ranges(benchmark::State& state, bool constrained) {
+  const Frames& in = frames();
+  StaticOptimisationSettings settings;
+  settings.stability = constrained;
+  settings.girdle = constrained;
+  const int f = kFrames / 4;  // 45 deg of abduction
+  StaticOptimisation so = make_static_optimisation(in.model, in.data[f], settings);
+  solve_static_optimisation(in.model, in.data[f], in.torques[f], in.hand, true, so);
+  FeasibleRanges r(static_cast<int>(so.axes.size()), static_cast<int>(in.model.lines.size()),
+                   static_cast<int>(so.problem.inequality_matrix.rows()));
+  for (auto _ : state) benchmark::DoNotOptimize(r.compute(so.problem).data());
+  state.counters["pivots"] = r.iterations();
+}
+
+void BM_RangesSevenAxes(benchmark::State& state) { ranges(state, false); }
+BENCHMARK(BM_RangesSevenAxes)->Unit(benchmark::kMicrosecond);
+void BM_RangesGirdleStability(benchmark::State& state) { ranges(state, true); }
+BENCHMARK(BM_RangesGirdleStability)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
