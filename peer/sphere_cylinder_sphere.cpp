@@ -15,6 +15,14 @@ namespace sinew::peer {
 
 namespace {
 
+// A fixed path point (body, position in its frame).
+PathPoint path_point(int body, const Vec3& position) {
+  PathPoint p;
+  p.body = body;
+  p.position = position;
+  return p;
+}
+
 Transform hinge_transform(const HingedBody& b, double q) {
   return {Eigen::AngleAxisd(q, b.axis).toRotationMatrix(), b.offset};
 }
@@ -49,8 +57,8 @@ SphereCylinderSphere make_sphere_cylinder_sphere() {
   scs.chain[0] = {"upper", "shoulder", Vec3::Zero(), Vec3(0, -1, 0), -0.2, 1.5};
   scs.chain[1] = {"fore", "elbow", Vec3(0, 0, -0.30), Vec3(0, -1, 0), 0.3, 2.2};
   scs.chain[2] = {"hand", "wrist", Vec3(0, 0, -0.25), Vec3(0.3, -1, 0).normalized(), -0.4, 1.0};
-  scs.origin = {0, Vec3(-0.02, 0.005, 0.05)};
-  scs.insertion = {3, Vec3(-0.02, -0.01, -0.035)};
+  scs.origin = path_point(0, Vec3(-0.02, 0.005, 0.05));
+  scs.insertion = path_point(3, Vec3(-0.02, -0.01, -0.035));
   scs.obstacles[0] = sphere("A", 1, Vec3::Zero(), 0.03);
   // B: axis along the elbow's (body y), turned 0.15 rad about x so the helix climbs; the line
   // passes behind the arm (−x of the body, expressed in the obstacle's x-y plane).
@@ -76,7 +84,7 @@ SphereCylinderSphere make_sphere_cylinder_sphere() {
     const Vec3 exit = placed.obstacles[k].world_T_obstacle * res[k].exit;
     const Vec3 entry = placed.obstacles[k + 1].world_T_obstacle * res[k + 1].entry;
     const int body = scs.obstacles[k + 1].body;
-    scs.vias[k] = {body, world_T_body[body].inverse() * (0.5 * (exit + entry))};
+    scs.vias[k] = path_point(body, world_T_body[body].inverse() * (0.5 * (exit + entry)));
   }
   return scs;
 }

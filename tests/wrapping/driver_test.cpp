@@ -12,6 +12,14 @@
 namespace sinew {
 namespace {
 
+// A fixed path point (body, position in its frame).
+PathPoint path_point(int body, const Vec3& position) {
+  PathPoint p;
+  p.body = body;
+  p.position = position;
+  return p;
+}
+
 // Thorax (0) – humerus (1, ball joint at the origin) – forearm (2, hinge about z at the elbow).
 // Kinematics are set by hand here; the engine's kinematics stage is tested elsewhere.
 constexpr double kElbowY = -0.30;
@@ -24,15 +32,15 @@ Model arm() {
   m.obstacles = {head, elbow};
   ActionLine a;  // over the head, a via point on the humerus, round the elbow
   a.name = "long_line";
-  a.origin = {0, Vec3(-0.06, 0.012, 0.005)};
+  a.origin = path_point(0, Vec3(-0.06, 0.012, 0.005));
   a.path = {PathElement{PathElement::Kind::obstacle, 0, {}},
-            PathElement{PathElement::Kind::via, -1, PathPoint{1, Vec3(0.03, -0.05, 0.0)}},
+            PathElement{PathElement::Kind::via, -1, path_point(1, Vec3(0.03, -0.05, 0.0))},
             PathElement{PathElement::Kind::obstacle, 1, {}}};
-  a.insertion = {2, Vec3(-0.01, -0.06, 0.01)};
+  a.insertion = path_point(2, Vec3(-0.01, -0.06, 0.01));
   ActionLine b;  // thorax to forearm with no path elements
   b.name = "straight_line";
-  b.origin = {0, Vec3(0.02, -0.02, 0.03)};
-  b.insertion = {2, Vec3(0.0, -0.04, 0.0)};
+  b.origin = path_point(0, Vec3(0.02, -0.02, 0.03));
+  b.insertion = path_point(2, Vec3(0.0, -0.04, 0.0));
   m.lines = {a, b};
   return m;
 }
