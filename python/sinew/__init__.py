@@ -351,6 +351,7 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
         hand_load: Optional[TableLike] = None, cost: str = "sum_squares", exponent: Optional[float] = None,
         axes: Optional[Sequence[str]] = None, lengths: bool = False, moment_arms: bool = False,
         reactions: bool = False, angles: str = "deg", threads: int = 0,
+        stability: bool = True, seven_axes: bool = False, balance_sc_y: bool = False,
         as_frame: bool = False) -> Union[RunTable, Any]:
     """A whole motion through the engine, as ``sinew run``: the same columns and numbers.
 
@@ -365,6 +366,9 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
         lengths, moment_arms, reactions: also the lines' lengths, moment arms, joint reactions.
         angles: unit of motion tables that do not declare one: "deg" (default) or "rad".
         threads: threads (0: every core); the results do not depend on it.
+        stability, seven_axes, balance_sc_y: as :meth:`Model.solve` (``--no-stability``,
+            ``--seven-axes``, ``--balance-sc-y``); with a hand load the girdle is balanced on the
+            thorax contact unless ``seven_axes`` or ``axes`` is given.
         as_frame: return a pandas DataFrame (``attrs["summary"]`` the summary).
 
     Returns:
@@ -393,7 +397,7 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
     torques_spec = None if torques is None else table_spec("torques", torques)
     columns, values, summary = _sinew.run(model._handle, motion_spec, torques_spec, hand_spec, angles, cost,
                                           exponent, None if axes is None else list(axes), lengths, moment_arms,
-                                          reactions, threads)
+                                          reactions, threads, stability, seven_axes, balance_sc_y)
     for c in summary.pop("ignored_torque_columns"):
         warnings.warn(f"torques: column '{c}' is not a constrained axis; ignored", stacklevel=2)
     if as_frame:

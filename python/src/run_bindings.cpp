@@ -12,6 +12,7 @@
 #include "convert.hpp"
 #include "sinew/batch/motion.hpp"
 #include "sinew/batch/run_motion.hpp"
+#include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/io/read_table.hpp"
 
 namespace sinew::python {
@@ -56,7 +57,7 @@ Table table_of(const std::string& field, const py::object& spec) {
 py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::object& torques_spec,
               const py::object& hand_spec, const std::string& angles, const std::string& cost,
               std::optional<double> exponent, std::optional<std::vector<std::string>> axes, bool lengths,
-              bool moment_arms, bool reactions, int threads) {
+              bool moment_arms, bool reactions, int threads, bool stability, bool seven_axes, bool balance_sc_y) {
   const std::string call = "run()";
   const Model& model = *h.model;
   // The checks of `sinew run` (cli/run_command.cpp), in its order.
@@ -76,6 +77,19 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
   if (!hand_spec.is_none() && model.hand_body < 0)
     throw InputError(call, 0, "hand_load", "the model " + model.source_file + " has no hand (hand: {body, point}) for the load to act on");
   if (threads < 0) throw InputError(call, 0, "threads", "must be 0 (every core) or more");
+  // The girdle in equilibrium, as `sinew run` (cli/load_options.cpp, LoadOptions::girdle_equilibrium).
+  if (seven_axes && axes)
+    throw InputError(call, 0, "seven_axes", "names the seed's axes, and axes names others: give one of them");
+  if (seven_axes && !has_girdle_equilibrium(model))
+    throw InputError(call, 0, "seven_axes", "the model " + model.source_file +
+                     " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
+  const bool girdle = has_girdle_equilibrium(model) && !seven_axes && !axes;
+  if (balance_sc_y && !girdle)
+    throw InputError(call, 0, "balance_sc_y", "balances SC.y within the girdle's equilibrium, which " +
+                     std::string(seven_axes ? "seven_axes" : axes ? "axes" : "this model") + " leaves out");
+  if (!torques_spec.is_none() && (seven_axes || balance_sc_y))
+    throw InputError(call, 0, seven_axes ? "seven_axes" : "balance_sc_y",
+                     "torques from a file are solved about their own axes; the girdle's equilibrium is for hand_load");
 
   const Table motion_table = table_of("motion", motion_spec);
   const Motion motion =
@@ -104,6 +118,9 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
   settings.moment_arms = moment_arms;
   settings.reactions = reactions;
   settings.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  settings.girdle = girdle;
+  settings.balance_clavicle_axial = balance_sc_y;
+  settings.stability = stability;
   std::vector<std::string> columns{"time"};
   for (const std::string& c : make_run_layout(model, settings, loads).columns) columns.push_back(c);
   const py::ssize_t width = static_cast<py::ssize_t>(columns.size());
@@ -139,7 +156,8 @@ void bind_run(py::module_& m) {
   m.def("run", &run, "A whole motion as (columns, values, summary), GIL released (sinew.run).", py::arg("model"), py::arg("motion"), py::arg("torques") = py::none(),
         py::arg("hand_load") = py::none(), py::arg("angles") = "deg", py::arg("cost") = "sum_squares",
         py::arg("exponent") = py::none(), py::arg("axes") = py::none(), py::arg("lengths") = false,
-        py::arg("moment_arms") = false, py::arg("reactions") = false, py::arg("threads") = 0);
+        py::arg("moment_arms") = false, py::arg("reactions") = false, py::arg("threads") = 0,
+        py::arg("stability") = true, py::arg("seven_axes") = false, py::arg("balance_sc_y") = false);
 }
 
 }  // namespace sinew::python

@@ -110,6 +110,9 @@ RUNS = [
     ("arm_raise.csv", None, "arm_raise_hand_load.csv", ["--reactions", "--lengths", "--moment-arms"], dict(reactions=True, lengths=True, moment_arms=True)),
     ("arm_raise.mot", "arm_raise_torques.sto", None, ["--cost", "stress"], dict(cost="stress")),
     ("arm_raise.mot", None, None, ["--lengths"], dict(lengths=True)),
+    ("arm_raise.mot", None, "arm_raise_hand_load.csv", ["--seven-axes", "--no-stability"], dict(seven_axes=True, stability=False)),
+    ("arm_raise.mot", None, "arm_raise_hand_load.csv", ["--balance-sc-y", "--reactions"], dict(balance_sc_y=True, reactions=True)),
+    ("arm_raise.mot", None, "arm_raise_hand_load.csv", ["--axes", "SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR"], dict(axes=["SC.x", "SC.z", "GH.x", "GH.y", "GH.z", "UH", "UR"])),
 ]
 
 

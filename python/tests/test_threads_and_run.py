@@ -70,6 +70,13 @@ def test_run_input_errors(model, examples, tmp_path):
     assert "absent.mot" in str(e.value)
     with pytest.raises(sinew.InputError, match="shape"):
         sinew.run(model, motion, hand_load=np.zeros((9, 3)))
+    with pytest.raises(sinew.InputError, match="give one of them") as e:
+        sinew.run(model, motion, hand_load=np.zeros((10, 3)), seven_axes=True, axes=["UH"])
+    assert e.value.field == "seven_axes"
+    with pytest.raises(sinew.InputError, match="their own axes"):
+        sinew.run(model, examples / "arm_raise.mot", torques=examples / "arm_raise_torques.sto", seven_axes=True)
+    with pytest.raises(sinew.InputError, match="leaves out"):
+        sinew.run(model, motion, hand_load=np.zeros((10, 3)), seven_axes=True, balance_sc_y=True)
 
 
 def test_run_radians_and_ignored_torques(model, examples):
