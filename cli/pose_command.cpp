@@ -63,8 +63,10 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
     for (const std::string& t : options.loads.torques) {
       const int c = model.coordinate_index(t.substr(0, t.find('=')));
       if (!solver.accepts_torque(c))
-        throw InputError("", 0, "--torque " + t, "'" + model.coordinates[c].name +
-                         "' is not a constrained axis (add it with --axes)");
+        throw InputError("", 0, "--torque " + t, "'" + model.coordinates[c].name + "' is not a constrained axis (" +
+                         (solver.balanced() && model.coordinates[c].name == "SC.y"
+                              ? "balance it with --balance-sc-y, or add it with --axes)"
+                              : "add it with --axes)"));
     }
     LoadOptions::check_cost_magnitudes(model, criterion);
     if (!solver.solve(model, data, loads)) {
