@@ -1,21 +1,23 @@
 #include "activations.hpp"
 
+#include <algorithm>
+
+#include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/loads/static_torques.hpp"
-#include "sinew/optimisation/activation_solver.hpp"
-#include "sinew/optimisation/feasible_range.hpp"
 #include "sinew/optimisation/model_problem.hpp"
+#include "sinew/optimisation/posture_solve.hpp"
 
 namespace sinew::studio {
 
+// The engine's posture solve, as `sinew pose` asks for it, kept between evaluations so that
+// every interaction warm-starts from the last solution. Rebuilt when the criterion or the
+// constrained axes change.
 struct SolverCache {
-  SolverCache(const Model& model, std::vector<int> constrained)
-      : axes(std::move(constrained)),
-        solver(static_cast<int>(axes.size()), static_cast<int>(model.lines.size())),
-        ranges(static_cast<int>(axes.size()), static_cast<int>(model.lines.size())) {}
-  std::vector<int> axes;    // coordinate of each problem row
-  ActivationSolver solver;  // warm-started from the previous evaluation
-  FeasibleRanges ranges;
-  ActivationProblem problem;
+  SolverCache(const Model& model, const Data& data, const PostureSolveOptions& o, Criterion c, std::vector<bool> k)
+      : criterion(c), constrained(std::move(k)), solver(model, data, o) {}
+  Criterion criterion;
+  std::vector<bool> constrained;
+  PostureSolver solver;
 };
 
 namespace {
@@ -39,6 +41,26 @@ SolveStatus from_engine(sinew::SolveStatus s) {
   return SolveStatus::not_converged;
 }
 
+// `sinew pose`'s choice: the whole girdle in equilibrium on the thorax contact with the seed's
+// axes (the default), or exactly the axes the user constrained otherwise; glenohumeral
+// stability wherever the model has a glenoid and the criterion takes inequality rows.
+PostureSolveOptions solve_options(const Document& doc) {
+  const Model& m = doc.model;
+  ActivationProblem cost;
+  set_cost(doc.settings.criterion, cost);
+  PostureSolveOptions o;
+  o.cost = cost.cost;
+  o.exponent = cost.exponent;
+  std::vector<int> axes;
+  for (int c = 0; c < int(m.coordinates.size()); ++c)
+    if (doc.settings.constrained[c]) axes.push_back(c);
+  std::vector<int> seed = default_constrained_axes(m);
+  std::sort(seed.begin(), seed.end());
+  o.girdle = has_girdle_equilibrium(m) && axes == seed;
+  if (!(o.girdle && stability_supported(o.cost, o.exponent))) o.axes = axes;
+  return o;
+}
+
 }  // namespace
 
 void solve_activations(Document& doc) {
@@ -51,33 +73,54 @@ void solve_activations(Document& doc) {
   s.feasible_low.setZero(nq);
   s.feasible_high.setZero(nq);
   s.range_known.assign(nq, false);
+  s.note.clear();
+  s.reacted = false;
+  s.has_contact = false;
+  s.glenoid = GlenoidLoad{};
   required_torques(doc);
   if (nl == 0) {
     s.status = SolveStatus::no_lines;
     return;
   }
-  std::vector<int> axes;
-  for (int c = 0; c < nq; ++c)
-    if (doc.settings.constrained[c]) axes.push_back(c);
-  if (!doc.solver || doc.solver->axes != axes) doc.solver = std::make_shared<SolverCache>(m, std::move(axes));
-  SolverCache& cache = *doc.solver;
-  ActivationProblem& p = cache.problem;
-  // Every evaluation: PCSA and σ_max are edited live. Same sizes as before, so nothing is allocated.
-  make_activation_problem(m, static_cast<int>(cache.axes.size()), p);
-  fill_activation_problem(m, doc.data, cache.axes, s.required_torque, p);
-  set_cost(doc.settings.criterion, p);
-  const ActivationSolution& sol = cache.solver.solve(p);
+  if (!doc.solver || doc.solver->criterion != doc.settings.criterion || doc.solver->constrained != doc.settings.constrained)
+    doc.solver = std::make_shared<SolverCache>(m, doc.data, solve_options(doc), doc.settings.criterion, doc.settings.constrained);
+  PostureSolver& solver = doc.solver->solver;
+  s.girdle = solver.balanced();
+  s.stable = solver.stable();
+  s.axes = solver.axes();
+  // The loads as `sinew pose` takes them: a hand load (a zero one when only the weights act)
+  // or explicit torques about the axes the problem has (constrained axes, the girdle's pivots).
+  PostureLoads loads;
+  loads.hand_given = doc.loads.use_hand_load || doc.settings.segment_weights;
+  if (doc.loads.use_hand_load) loads.hand.force = doc.loads.hand_force;
+  loads.weights = doc.settings.segment_weights;
+  if (!doc.loads.use_hand_load)
+    for (int c = 0; c < nq; ++c)
+      if (doc.loads.torque[c] != 0.0 && solver.accepts_torque(c)) loads.torques.emplace_back(c, doc.loads.torque[c]);
+  if (!solver.solve(m, doc.data, loads)) {
+    s.status = SolveStatus::not_converged;
+    s.note = solver.indeterminate();
+    return;
+  }
+  const ActivationSolution& sol = solver.solution();
   s.status = from_engine(sol.status);
+  s.note = solver.infeasible_cause();
   if (s.status == SolveStatus::optimal) s.activation = sol.activations;
-  for (int k : sol.failing_axes) s.failing_axes.push_back(cache.axes[k]);
-  const auto& ranges = cache.ranges.compute(p.torque_per_activation, p.torques);
-  for (std::size_t k = 0; k < cache.axes.size(); ++k) {
+  for (int k : sol.failing_axes) s.failing_axes.push_back(solver.axes()[k]);
+  const auto& ranges = solver.ranges();
+  for (std::size_t k = 0; k < solver.axes().size() && k < ranges.size(); ++k) {
     if (ranges[k].status != RangeStatus::ok) continue;
-    const int c = cache.axes[k];
+    const int c = solver.axes()[k];
     s.feasible_low[c] = ranges[k].min;
     s.feasible_high[c] = ranges[k].max;
     s.range_known[c] = true;
     s.has_feasible_range = true;
+  }
+  s.reacted = solver.reacted();
+  if (s.reacted) s.glenoid = solver.reactions().glenoid;
+  if (const ThoraxContact* c = solver.contact(); s.reacted && c) {
+    s.contact = *c;
+    s.has_contact = true;
   }
 }
 

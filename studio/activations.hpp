@@ -1,7 +1,9 @@
 #pragma once
-// The static optimisation behind the activation chart and the line colours: turns the
-// document's loads into the torques the muscles must produce, solves the activations and
-// the feasible torque range of each constrained axis (SPEC §4), into doc.solve.
+// The static optimisation behind the activation chart, the line colours and the joint-load
+// arrows: the document's loads solved as `sinew pose` solves them (the engine's PostureSolver:
+// the girdle in equilibrium, glenohumeral stability), warm-started from the last solve; the
+// activations, the feasible torque range of each axis (SPEC §4) and, when optimal, the glenoid
+// load and the thorax contact (SPEC §10), into doc.solve.
 #include "document.hpp"
 
 namespace sinew::studio {

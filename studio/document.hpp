@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include "sinew/loads/joint_reactions.hpp"
 #include "sinew/model/data.hpp"
 #include "sinew/model/model.hpp"
 #include "sinew/optimisation/problem.hpp"
@@ -40,6 +41,7 @@ struct Settings {
   bool show_thorax = true;         // the thorax: its ribcage mesh, or the ellipsoid the scapula glides on
   bool show_obstacles = false;     // the wrapping obstacles (wireframes), each as obstacle_visible says
   bool segment_weights = false;    // add the torques that hold the arm up against gravity
+  bool show_joint_loads = true;    // the GH reaction, the glenoid's cone, the thorax's push on the scapula
 };
 
 // What the last activation solve produced, for the charts and the colours of the lines.
@@ -55,6 +57,15 @@ struct SolveResult {
   Eigen::VectorXd feasible_high;   // [n_coordinates] N·m
   std::vector<bool> range_known;   // [n_coordinates] the range of this axis was computed
   bool has_feasible_range = false;
+  // How the problem was posed (as `sinew pose` does): the girdle in equilibrium on the thorax
+  // contact, glenohumeral stability, and the problem's rows (Model::coordinates indices).
+  bool girdle = false, stable = false;
+  std::vector<int> axes;
+  std::string note;                // why it failed: lift-off, dislocation, contact not determined
+  // With an optimal solve: the glenoid's load, and the thorax's push on the scapula (has_contact).
+  bool reacted = false, has_contact = false;
+  GlenoidLoad glenoid;
+  ThoraxContact contact;
 };
 
 struct Document {

@@ -162,6 +162,12 @@ void Editor::set_show_obstacles(bool v) {
   shown();
 }
 
+void Editor::set_show_joint_loads(bool v) {
+  step("show joint loads");
+  doc_.settings.show_joint_loads = v;
+  shown();
+}
+
 void Editor::set_segment_weights(bool v) {
   step("segment weights");
   doc_.settings.segment_weights = v;

@@ -36,6 +36,7 @@ class Editor {
   void set_show_frames(bool show);
   void set_show_thorax(bool show);
   void set_show_obstacles(bool show);
+  void set_show_joint_loads(bool show);
   void set_segment_weights(bool on);
   // Replaces posture, loads, settings and muscle parameters at once (loading a scenario).
   void replace(const Document& other);

@@ -345,6 +345,15 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
   for (const Solid* s : translucent) draw_solid(*s, vpm);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
+  // The joint loads over everything: the glenoid's arrow and cone sit inside the humeral head,
+  // the thorax's pushes start inside the thorax.
+  if (!scene.loads.indices.empty()) {
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_CULL_FACE);  // without depth, only the faces towards the eye
+    set_model(Eigen::Matrix4f::Identity(), vpm);
+    draw_tubes(scene.loads);
+    glEnable(GL_DEPTH_TEST);
+  }
   glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
   glViewport(0, 0, fb_w, fb_h);

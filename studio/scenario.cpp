@@ -44,7 +44,7 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
   if (!root.IsMap() || !root["sinew_scenario"]) throw InputError(file, 1, "sinew_scenario", "not a sinew scenario file");
   r.allow_only(root, {"sinew_scenario", "posture", "torques", "hand_load", "criterion", "max_stress", "pcsa",
                       "unconstrained", "show_lines", "show_obstacles", "hidden_lines", "hidden_obstacles", "show_frames",
-                      "show_thorax", "segment_weights", "view"}, "");
+                      "show_thorax", "show_joint_loads", "segment_weights", "view"}, "");
   const Model& m = doc.model;
   if (auto p = root["posture"]) {
     for (auto kv : p) {
@@ -104,6 +104,7 @@ void load_scenario_text(const std::string& text, const std::string& file, Docume
     }
   if (auto f = root["show_frames"]) doc.settings.show_frames = f.as<bool>();
   if (auto f = root["show_thorax"]) doc.settings.show_thorax = f.as<bool>();
+  if (auto f = root["show_joint_loads"]) doc.settings.show_joint_loads = f.as<bool>();
   if (auto f = root["segment_weights"]) doc.settings.segment_weights = f.as<bool>();
   if (auto v = root["view"]; v && camera) {
     r.allow_only(v, {"target", "distance", "yaw", "pitch"}, "view");
@@ -157,6 +158,7 @@ std::string scenario_text(const Document& doc, const Camera* camera) {
   out << YAML::Key << "show_frames" << YAML::Value << doc.settings.show_frames;
   out << YAML::Key << "show_thorax" << YAML::Value << doc.settings.show_thorax;
   out << YAML::Key << "show_obstacles" << YAML::Value << doc.settings.show_obstacles;
+  out << YAML::Key << "show_joint_loads" << YAML::Value << doc.settings.show_joint_loads;
   if (camera) {
     out << YAML::Key << "view" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "target" << YAML::Value << YAML::Flow << YAML::BeginSeq << camera->target.x()

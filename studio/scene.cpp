@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "joint_loads.hpp"
+
 namespace sinew::studio {
 
 namespace {
@@ -233,6 +235,7 @@ Scene build_scene(const Document& doc, const SceneOptions& options) {
   if (doc.settings.show_frames) add_frames(doc, s);
   add_lines(doc, options, s);
   add_obstacles(doc, s);
+  if (doc.settings.show_joint_loads) s.arrow_count = append_joint_loads(doc, s.loads);
   for (std::size_t i = 0; i < n_bone_solids; ++i)
     s.bounds.extend(s.solids[i].world_T_shape.block<3, 1>(0, 3).cast<double>());
   for (const MeshInstance& b : s.bones) {

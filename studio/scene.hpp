@@ -57,6 +57,8 @@ struct Scene {
   std::vector<Solid> wire_solids;      // obstacles, drawn as wireframes
   std::vector<MeshInstance> bones;
   TubeBatch tubes;                     // every visible line, one batch
+  TubeBatch loads;                     // joint-load arrows and the glenoid's cone, one batch (joint_loads.hpp)
+  int arrow_count = 0;                 // arrows in `loads`
   // Per line, what its colour shows (activation 0..1, m, N·m); `values_known` false when
   // there is nothing to show (no activation solution); `value_scale` is the legend's end.
   Eigen::VectorXd line_values;

@@ -38,6 +38,29 @@ void live(Editor& editor, const std::string& name, bool changed, Apply apply) {
   if (ImGui::IsItemDeactivatedAfterEdit() || ImGui::IsItemDeactivated()) editor.end_live();
 }
 
+// The toggle of the joint-load arrows and what they show: the GH force on the glenoid, its
+// angle to the glenoid normal and whether it is inside DAS3's cone; the thorax's push at TS, AI.
+void joint_loads_view(Editor& editor) {
+  const Document& doc = editor.document();
+  const auto& sol = doc.solve;
+  bool show = doc.settings.show_joint_loads;
+  if (ImGui::Checkbox("Joint loads", &show)) editor.set_show_joint_loads(show);
+  ImGui::SameLine();
+  if (!sol.reacted) {
+    ImGui::TextDisabled("(no optimal solve)");
+    return;
+  }
+  if (sol.glenoid.evaluated) {
+    const ImVec4 colour = sol.glenoid.inside ? ImVec4(0.3f, 0.95f, 0.45f, 1) : kWarning;
+    ImGui::TextColored(colour, "GH %.0f N %.1f deg %s", sol.glenoid.force.norm(), sol.glenoid.angle / kDeg,
+                       sol.glenoid.inside ? "inside" : sol.glenoid.compressive ? "OUTSIDE" : "pulling");
+  } else {
+    ImGui::TextDisabled("no glenoid");
+  }
+  if (sol.has_contact)
+    ImGui::Text("thorax on scapula: TS %.0f N, AI %.0f N", sol.contact.forces[0].norm(), sol.contact.forces[1].norm());
+}
+
 void view_section(Editor& editor, PanelState& st) {
   if (ImGui::Button("Undo") ) editor.undo();
   ImGui::SameLine();
@@ -70,6 +93,7 @@ void view_section(Editor& editor, PanelState& st) {
       ImGui::EndCombo();
     }
   }
+  joint_loads_view(editor);
 }
 
 void posture_section(Editor& editor) {
@@ -171,8 +195,9 @@ void loads_section(Editor& editor) {
     }
     ImGui::PopStyleColor();
   } else {
-    ImGui::TextDisabled("solve: %s", solve_status_name(sol.status));
+    ImGui::TextDisabled("solve: %s%s", solve_status_name(sol.status), sol.girdle ? ", girdle in equilibrium" : "");
   }
+  if (!sol.note.empty()) ImGui::TextColored(kWarning, "%s", sol.note.c_str());
 }
 
 void settings_section(Editor& editor) {

@@ -13,6 +13,7 @@
 
 #include "camera.hpp"
 #include "document.hpp"
+#include "joint_loads.hpp"
 #include "scenario.hpp"
 #include "scene.hpp"
 #include "sinew/evaluate.hpp"
@@ -122,6 +123,54 @@ TEST(App, ScriptedWWithLeftDragRaisesGHz) {
   EXPECT_NEAR(doc.posture[doc.model.coordinate_index("GH.z")], 30 * kDeg, 1e-6);
   EXPECT_NEAR(doc.posture[doc.model.coordinate_index("GH.x")], 0.0, 1e-9);
   EXPECT_NEAR(doc.posture[doc.model.coordinate_index("UH")], 0.0, 1e-9);
+  fs::remove_all(dir);
+}
+
+// With a load in the hand, the humeral head's push on the glenoid shows as an arrow in the cone
+// test's colour next to the glenoid's projected centre, and nowhere there with the toggle off.
+TEST(App, TheGlenoidsLoadIsDrawnAtTheGlenoid) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  const fs::path dir = work_dir();
+  const std::string base = R"(sinew_scenario: 1
+posture: {GH.z: 40, UH: 60}
+hand_load: [0, -20, 0]
+show_frames: false
+show_thorax: false
+show_lines: false
+view: {target: [0.12, -0.12, 0.08], distance: 0.7, yaw: 140, pitch: 25}
+)";
+  write(dir / "on.yaml", base);
+  write(dir / "off.yaml", base + "show_joint_loads: false\n");
+  for (const char* name : {"on", "off"})
+    ASSERT_EQ(run_studio(std::string("--no-panels --scenario ") + (dir / (std::string(name) + ".yaml")).string() +
+                         " --screenshot " + (dir / (std::string(name) + ".png")).string()), 0) << name;
+
+  Document doc = make_document(load_default_model());
+  Camera cam;
+  load_scenario_text(base, "scenario", doc, &cam);
+  evaluate_document(doc);
+  ASSERT_EQ(doc.solve.status, SolveStatus::optimal) << doc.solve.note;
+  ASSERT_TRUE(doc.solve.reacted);
+  const bool inside = doc.solve.glenoid.inside;
+  Eigen::Vector3d px;
+  ASSERT_TRUE(cam.project(glenoid_centre(doc.model, doc.data), {0, 0, 1280, 720}, px));
+  // The arrow's colour, lit: green (inside the cone) or red (outside), unlike bone or background.
+  const auto arrow_pixels = [&](const Image& img) {
+    int n = 0;
+    for (int y = int(px.y()) - 40; y <= int(px.y()) + 40; ++y)
+      for (int x = int(px.x()) - 40; x <= int(px.x()) + 40; ++x) {
+        if (x < 0 || y < 0 || x >= img.w || y >= img.h) continue;
+        const int r = img.rgb[(std::size_t(y) * img.w + x) * 3], g = img.rgb[(std::size_t(y) * img.w + x) * 3 + 1],
+                  b = img.rgb[(std::size_t(y) * img.w + x) * 3 + 2];
+        n += inside ? (g > 140 && g > r + 60 && g > b + 50) : (r > 140 && r > g + 80 && r > b + 80);
+      }
+    return n;
+  };
+  const Image on(dir / "on.png"), off(dir / "off.png");
+  ASSERT_EQ(on.w, 1280);
+  ASSERT_EQ(off.w, 1280);
+  EXPECT_GT(arrow_pixels(on), 100) << "glenoid at pixel " << px.transpose() << (inside ? ", inside" : ", outside");
+  EXPECT_EQ(arrow_pixels(off), 0);
   fs::remove_all(dir);
 }
 
