@@ -84,20 +84,30 @@ void solve_activations(Document& doc) {
   }
   if (!doc.solver || doc.solver->criterion != doc.settings.criterion || doc.solver->constrained != doc.settings.constrained)
     doc.solver = std::make_shared<SolverCache>(m, doc.data, solve_options(doc), doc.settings.criterion, doc.settings.constrained);
-  PostureSolver& solver = doc.solver->solver;
+  // The loads as `sinew pose` takes them: a hand load (a zero one when only the weights act)
+  // or explicit torques about the axes the problem has (constrained axes, the girdle's pivots).
+  const auto pose_loads = [&](const PostureSolver& solver) {
+    PostureLoads loads;
+    loads.hand_given = doc.loads.use_hand_load || doc.settings.segment_weights;
+    if (doc.loads.use_hand_load) loads.hand.force = doc.loads.hand_force;
+    loads.weights = doc.settings.segment_weights;
+    if (!doc.loads.use_hand_load)
+      for (int c = 0; c < nq; ++c)
+        if (doc.loads.torque[c] != 0.0 && solver.accepts_torque(c)) loads.torques.emplace_back(c, doc.loads.torque[c]);
+    return loads;
+  };
+  bool solved = doc.solver->solver.solve(m, doc.data, pose_loads(doc.solver->solver));
+  if (!solved && doc.solver->solver.balanced()) {
+    // The girdle's pivots were chosen at an earlier posture and are singular here: choose them
+    // again at this one (as `sinew pose` would, starting here).
+    doc.solver = std::make_shared<SolverCache>(m, doc.data, solve_options(doc), doc.settings.criterion, doc.settings.constrained);
+    solved = doc.solver->solver.solve(m, doc.data, pose_loads(doc.solver->solver));
+  }
+  const PostureSolver& solver = doc.solver->solver;
   s.girdle = solver.balanced();
   s.stable = solver.stable();
   s.axes = solver.axes();
-  // The loads as `sinew pose` takes them: a hand load (a zero one when only the weights act)
-  // or explicit torques about the axes the problem has (constrained axes, the girdle's pivots).
-  PostureLoads loads;
-  loads.hand_given = doc.loads.use_hand_load || doc.settings.segment_weights;
-  if (doc.loads.use_hand_load) loads.hand.force = doc.loads.hand_force;
-  loads.weights = doc.settings.segment_weights;
-  if (!doc.loads.use_hand_load)
-    for (int c = 0; c < nq; ++c)
-      if (doc.loads.torque[c] != 0.0 && solver.accepts_torque(c)) loads.torques.emplace_back(c, doc.loads.torque[c]);
-  if (!solver.solve(m, doc.data, loads)) {
+  if (!solved) {
     s.status = SolveStatus::not_converged;
     s.note = solver.indeterminate();
     return;

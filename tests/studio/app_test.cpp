@@ -75,6 +75,7 @@ show_frames: false
 show_thorax: false
 show_lines: false
 show_obstacles: false
+show_joint_loads: false
 view: {target: [0.15, -0.25, 0.0], distance: 1.4, yaw: 20, pitch: 10}
 )";
 
