@@ -161,6 +161,39 @@ TEST(JointLoads, TheStudioSolvesWhatSinewPoseSolves) {
   EXPECT_GT(coloured, 0);
 }
 
+// Without the stability rows (min–max has no inequality rows, so `sinew pose` drops them) the
+// GH force may leave the cone; the arrow's colour follows the engine's judgement of it, and a
+// force judged outside is drawn red.
+TEST(JointLoads, TheArrowIsRedOutsideTheCone) {
+  Editor e = loaded_editor();
+  e.set_criterion(Criterion::min_max);
+  e.evaluate();
+  const Document& doc = e.document();
+  EXPECT_FALSE(doc.solve.stable);
+  ASSERT_EQ(doc.solve.status, SolveStatus::optimal) << doc.solve.note;
+  const auto count = [](const TubeBatch& b, const Eigen::Vector4f& c) {
+    int n = 0;
+    for (std::size_t i = 0; i < b.vertex_count(); ++i)
+      n += Eigen::Map<const Eigen::Vector4f>(&b.vertices[i * kTubeVertexFloats + 6]).isApprox(c);
+    return n;
+  };
+  const GlenoidLoad judged = glenoid_load_of(doc.model.glenoid, doc.solve.glenoid.force);
+  EXPECT_EQ(judged.inside, doc.solve.glenoid.inside);
+  TubeBatch b;
+  append_joint_loads(doc, b);
+  EXPECT_EQ(count(b, kInsideConeColour) > 0, judged.inside);
+  EXPECT_EQ(count(b, kOutsideConeColour) > 0, !judged.inside);
+  // The same document with the force tipped 60° superior, well past the 44° by 39° cone.
+  Document tipped = doc;
+  const double f = doc.solve.glenoid.force.norm();
+  tipped.solve.glenoid = glenoid_load_of(doc.model.glenoid, f * Vec3(std::cos(60 * kDeg), std::sin(60 * kDeg), 0));
+  ASSERT_FALSE(tipped.solve.glenoid.inside);
+  TubeBatch red;
+  append_joint_loads(tipped, red);
+  EXPECT_GT(count(red, kOutsideConeColour), 0);
+  EXPECT_EQ(count(red, kInsideConeColour), 0);
+}
+
 TEST(JointLoads, WarmStartedSolvesFollowTheInteraction) {
   Editor e = loaded_editor();
   const Model& m = e.document().model;
