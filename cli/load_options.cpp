@@ -71,18 +71,9 @@ std::vector<int> LoadOptions::constrained_axes(const Model& model) const {
   return given(axes_option) ? parse_axes(model, axes) : default_constrained_axes(model);
 }
 
-bool LoadOptions::girdle_equilibrium(const Model& model) const {
-  if (given(seven_axes_option) && given(axes_option))
-    throw InputError("", 0, "--seven-axes", "names the seed's axes, and --axes names others: give one of them");
-  if (given(seven_axes_option) && !has_girdle_equilibrium(model))
-    throw InputError("", 0, "--seven-axes", "the model " + model.source_file +
-                     " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
-  const bool balanced = has_girdle_equilibrium(model) && !seven_axes && !given(axes_option);
-  if (given(balance_sc_y_option) && !balanced)
-    throw InputError("", 0, "--balance-sc-y", "balances SC.y within the girdle's equilibrium, which " +
-                     std::string(given(seven_axes_option) ? "--seven-axes" : given(axes_option) ? "--axes" : "this model") +
-                     " leaves out");
-  return balanced;
+bool LoadOptions::girdle_equilibrium(const Model& model, bool torque_series) const {
+  return girdle_balanced(model, given(seven_axes_option), given(axes_option), given(balance_sc_y_option), torque_series,
+                         {"", "--seven-axes", "--axes", "--balance-sc-y"});
 }
 
 void LoadOptions::set_cost(ActivationProblem& problem) const {

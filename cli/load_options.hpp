@@ -46,8 +46,9 @@ struct LoadOptions {
   std::vector<int> constrained_axes(const Model& model) const;
   // Whether the girdle is balanced whole with the thorax contact (loads/girdle_equilibrium.hpp):
   // on a model with the scapulothoracic contact, unless --seven-axes or --axes. Refuses
-  // --seven-axes where it changes nothing or contradicts --axes.
-  bool girdle_equilibrium(const Model& model) const;
+  // the options where they contradict each other or change nothing (girdle_balanced); with
+  // `torque_series` (run --torques), where torques from a file keep their own axes.
+  bool girdle_equilibrium(const Model& model, bool torque_series = false) const;
   // Refuses a hand load (`option` names it) on a model without a hand, where it would act nowhere.
   static void require_hand(const Model& model, const std::string& option);
   void set_cost(ActivationProblem& problem) const;

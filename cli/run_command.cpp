@@ -135,12 +135,9 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   settings.cost = criterion.cost;
   settings.exponent = criterion.exponent;
   // As `sinew pose`: the girdle in equilibrium (with a hand load) and stability by default.
-  settings.girdle = o.criterion.girdle_equilibrium(model);
+  settings.girdle = o.criterion.girdle_equilibrium(model, torques != nullptr);
   settings.balance_clavicle_axial = o.criterion.balance_sc_y;
   settings.stability = !o.criterion.no_stability;
-  if (torques && (given(o.criterion.seven_axes_option) || given(o.criterion.balance_sc_y_option)))
-    throw InputError("", 0, given(o.criterion.seven_axes_option) ? "--seven-axes" : "--balance-sc-y",
-                     "torques from a file are solved about their own axes; the girdle's equilibrium is for --hand-load");
   settings.lengths = o.lengths;
   settings.moment_arms = o.moment_arms;
   settings.reactions = o.reactions;

@@ -253,21 +253,14 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   Eigen::VectorXd asked;
   pose(call, model, q, degrees, strict, data, asked);
   const Criterion criterion = parse_criterion(call, cost, exponent);
-  // The girdle in equilibrium (cli/load_options.cpp, LoadOptions::girdle_equilibrium).
-  if (seven_axes && axes_names)
-    throw InputError(call, 0, "seven_axes", "names the seed's axes, and axes names others: give one of them");
-  if (seven_axes && !has_girdle_equilibrium(model))
-    throw InputError(call, 0, "seven_axes", "the model " + model.source_file +
-                     " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
+  // The girdle in equilibrium, with the command line's rules (girdle_balanced).
   PostureSolveOptions settings;
   settings.cost = criterion.cost;
   settings.exponent = criterion.exponent;
   settings.stability = stability;
-  settings.girdle = has_girdle_equilibrium(model) && !seven_axes && !axes_names;
+  settings.girdle = girdle_balanced(model, seven_axes, axes_names.has_value(), balance_sc_y, false,
+                                    {call, "seven_axes", "axes", "balance_sc_y"});
   settings.balance_sc_y = balance_sc_y;
-  if (balance_sc_y && !settings.girdle)
-    throw InputError(call, 0, "balance_sc_y", "balances SC.y within the girdle's equilibrium, which " +
-                     std::string(seven_axes ? "seven_axes" : axes_names ? "axes" : "this model") + " leaves out");
   if (!(settings.girdle && stability_supported(criterion.cost, criterion.exponent)))
     settings.axes = parse_axes(call, model, axes_names);
   PostureSolver solver(model, data, settings);

@@ -77,19 +77,9 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
   if (!hand_spec.is_none() && model.hand_body < 0)
     throw InputError(call, 0, "hand_load", "the model " + model.source_file + " has no hand (hand: {body, point}) for the load to act on");
   if (threads < 0) throw InputError(call, 0, "threads", "must be 0 (every core) or more");
-  // The girdle in equilibrium, as `sinew run` (cli/load_options.cpp, LoadOptions::girdle_equilibrium).
-  if (seven_axes && axes)
-    throw InputError(call, 0, "seven_axes", "names the seed's axes, and axes names others: give one of them");
-  if (seven_axes && !has_girdle_equilibrium(model))
-    throw InputError(call, 0, "seven_axes", "the model " + model.source_file +
-                     " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
-  const bool girdle = has_girdle_equilibrium(model) && !seven_axes && !axes;
-  if (balance_sc_y && !girdle)
-    throw InputError(call, 0, "balance_sc_y", "balances SC.y within the girdle's equilibrium, which " +
-                     std::string(seven_axes ? "seven_axes" : axes ? "axes" : "this model") + " leaves out");
-  if (!torques_spec.is_none() && (seven_axes || balance_sc_y))
-    throw InputError(call, 0, seven_axes ? "seven_axes" : "balance_sc_y",
-                     "torques from a file are solved about their own axes; the girdle's equilibrium is for hand_load");
+  // The girdle in equilibrium, as `sinew run`.
+  const bool girdle = girdle_balanced(model, seven_axes, axes.has_value(), balance_sc_y, !torques_spec.is_none(),
+                                      {call, "seven_axes", "axes", "balance_sc_y"});
 
   const Table motion_table = table_of("motion", motion_spec);
   const Motion motion =

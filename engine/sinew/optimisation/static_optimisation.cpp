@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sinew/error.hpp"
 #include "sinew/optimisation/model_problem.hpp"
 
 namespace sinew {
@@ -17,6 +18,25 @@ bool stability_supported(Cost cost, double exponent) {
     case Cost::min_max: return false;
   }
   return false;
+}
+
+bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool torque_series,
+                     const GirdleOptionNames& names) {
+  if (seven_axes && axes_given)
+    throw InputError(names.source, 0, names.seven_axes,
+                     "names the seed's axes, and " + names.axes + " names others: give one of them");
+  if (seven_axes && !has_girdle_equilibrium(model))
+    throw InputError(names.source, 0, names.seven_axes, "the model " + model.source_file +
+                     " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
+  const bool balanced = has_girdle_equilibrium(model) && !seven_axes && !axes_given;
+  if (balance_sc_y && !balanced)
+    throw InputError(names.source, 0, names.balance_sc_y, "balances SC.y within the girdle's equilibrium, which " +
+                     (seven_axes ? names.seven_axes : axes_given ? names.axes : std::string("this model")) +
+                     " leaves out");
+  if (torque_series && (seven_axes || balance_sc_y))
+    throw InputError(names.source, 0, seven_axes ? names.seven_axes : names.balance_sc_y,
+                     "torques from a file are solved about their own axes; the girdle's equilibrium is for a hand load");
+  return balanced;
 }
 
 namespace {

@@ -41,6 +41,21 @@ struct StaticOptimisationSettings {
 // 1 < p <= ActivationSolverSettings::dual_exponent_limit).
 bool stability_supported(Cost cost, double exponent);
 
+// How a client names the girdle's options in its messages (the command line: "--seven-axes",
+// "--axes", "--balance-sc-y"; Python: "seven_axes", ...), and where they came from.
+struct GirdleOptionNames {
+  std::string source;  // InputError's file ("" for the command line, "solve()" ...)
+  std::string seven_axes, axes, balance_sc_y;
+};
+
+// Whether the girdle is balanced for these options on this model: where it has the contact,
+// unless the seed's axes or other axes are asked for. Throws InputError naming the option when
+// the options contradict each other (seven axes and axes), change nothing (seven axes on a model
+// without the contact; SC.y without the girdle), or meet torques from a file, which keep their
+// own axes (`torque_series`).
+bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool torque_series,
+                     const GirdleOptionNames& names);
+
 struct StaticOptimisation {
   // What is applied: the settings, as far as the model and the criterion allow.
   bool girdle = false;
