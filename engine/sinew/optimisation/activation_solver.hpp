@@ -86,7 +86,12 @@ class ActivationSolver {
   // [A; G], the inequality multipliers kept of one sign; power costs with p up to
   // dual_exponent_limit.
   void solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale);
-  bool check_with_inequalities(const ActivationProblem& problem, double p, double log_scale);
+  // nu: stacked_nu_, the multipliers of Σ (κ a / β)^p.
+  bool check_with_inequalities(const ActivationProblem& problem, double p, double log_scale, double beta = 1.0);
+  // From an approximate answer (scaled units y, stacked multipliers mu): the working set over the
+  // rows (row_working_set.hpp), then the check.
+  bool finish_on_rows(const ActivationProblem& problem, double p, double log_scale, const Eigen::VectorXd& y,
+                      const Eigen::VectorXd& mu);
   bool solve_interior_point(const ActivationProblem& problem, double p, double log_scale);
   // The verified Farkas margin of the request with its inequalities by an LP's phase 1 (0 when
   // the LP finds it feasible or cannot prove otherwise).

@@ -11,16 +11,10 @@
 
 #include "sinew/optimisation/activation_solver.hpp"
 #include "sinew/optimisation/interior_point.hpp"
+#include "sinew/optimisation/row_working_set.hpp"
 #include "sinew/optimisation/scaling.hpp"
 
 namespace sinew {
-
-namespace {
-// Relative slack (of a row, or of an activation from 0) below which the interior point's answer
-// is read as on the bound: far above its final complementarity (1e-14), far below any slack that
-// matters at the claim check's 1e-9.
-constexpr double kInteriorActive = 1e-10;
-}  // namespace
 
 void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale) {
   const Eigen::MatrixXd& A = problem.torque_per_activation;
@@ -130,24 +124,22 @@ bool ActivationSolver::solve_interior_point(const ActivationProblem& problem, do
       return true;
     }
   }
-  // The interior point's own answer, its active set made exact: the multipliers of the rows it
-  // leaves slack, which it only drives towards 0 (1e-11 here), are 0, and so are the activations
-  // it only drives towards their lower bound; then checked as every answer.
-  stacked_mu_ = interior_mu_;
-  y_ = interior_y_;
-  for (Eigen::Index j = axes_; j < stacked_mu_.size(); ++j) {
-    const double row = stacked_scaled_.row(j).dot(y_);
-    const double scale = std::abs(stacked_b_[j]) + stacked_scaled_.row(j).cwiseAbs().dot(y_);
-    if (stacked_b_[j] - row > kInteriorActive * scale) stacked_mu_[j] = 0.0;
-    stacked_mu_[j] = std::min(stacked_mu_[j], 0.0);
-  }
-  for (Eigen::Index i = 0; i < muscles_; ++i) {
-    if (y_[i] < kInteriorActive * h_[i]) y_[i] = 0.0;
-    if (y_[i] > (1.0 - kInteriorActive) * h_[i]) y_[i] = h_[i];
-  }
+  // The interior point's answer finished by a working set over the rows (row_working_set.hpp):
+  // it stops a tolerance short of the binding rows and the bounds, where the claim asks for
+  // exact complementarity.
+  return finish_on_rows(problem, p, log_scale, interior_y_, interior_mu_);
+}
+
+bool ActivationSolver::finish_on_rows(const ActivationProblem& problem, double p, double log_scale,
+                                      const Eigen::VectorXd& y, const Eigen::VectorXd& mu) {
+  y_ = y;
+  stacked_mu_ = mu;
+  const RowWorkingSetResult finish = solve_on_row_working_set(
+      stacked_scaled_, stacked_b_, axes_, p, h_, settings.dual_exponent_limit, &stacked_units_, y_, stacked_mu_);
+  solution_.iterations += finish.iterations;
   solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
-  stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_);
-  return check_with_inequalities(problem, p, log_scale);
+  stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_) / finish.beta;
+  return finish.converged && check_with_inequalities(problem, p, log_scale, finish.beta);
 }
 
 double ActivationSolver::feasibility_margin(const ActivationProblem& problem) {
@@ -172,7 +164,8 @@ double ActivationSolver::feasibility_margin(const ActivationProblem& problem) {
   return status == LpStatus::infeasible ? feasibility_lp_.check().farkas : 0.0;
 }
 
-bool ActivationSolver::check_with_inequalities(const ActivationProblem& problem, double p, double log_scale) {
+bool ActivationSolver::check_with_inequalities(const ActivationProblem& problem, double p, double log_scale,
+                                               double beta) {
   const Eigen::MatrixXd& A = problem.torque_per_activation;
   const Eigen::Index m = axes_, k = inequalities_;
   SolveCheck& c = solution_.check;
@@ -180,7 +173,7 @@ bool ActivationSolver::check_with_inequalities(const ActivationProblem& problem,
   c.bounds = bound_violation(solution_.activations, zeros_, ones_);
   // Stationarity ∇f = Aᵀν + Gᵀ(-λ) with the stacked multipliers, complementarity of the bounds
   // (power_kkt_error) and of the inequalities (λ = -ν_G >= 0).
-  c.optimality = power_kkt_error(stacked_, kappa_, p, 1.0, ones_, solution_.activations, stacked_nu_);
+  c.optimality = power_kkt_error(stacked_, kappa_, p, beta, ones_, solution_.activations, stacked_nu_);
   solution_.inequality_multipliers = -stacked_nu_.tail(k);
   const InequalityCheck g = inequality_check(problem.inequality_matrix, problem.inequality_bounds,
                                              solution_.activations, solution_.inequality_multipliers);
@@ -192,16 +185,16 @@ bool ActivationSolver::check_with_inequalities(const ActivationProblem& problem,
     return false;
   }
   solution_.status = SolveStatus::optimal;
-  // Multipliers of the cost itself (β = 1 here) and of the cost over its largest term, as
-  // check_power.
+  // Multipliers of the cost itself, exp(log_scale) β^p ν, and of the cost over its largest term,
+  // as check_power.
   double largest = 0.0;
   for (Eigen::Index i = 0; i < muscles_; ++i) largest = std::max(largest, kappa_[i] * solution_.activations[i]);
-  const double scale = std::exp(log_scale);
+  const double scale = std::exp(log_scale + p * std::log(beta));
   solution_.axis_multipliers = scale * stacked_nu_.head(m);
   solution_.inequality_multipliers *= scale;
   if (largest > 0.0) {
     solution_.cost_log_scale = log_scale + p * std::log(largest);
-    solution_.scaled_multipliers = std::exp(-p * std::log(largest)) * stacked_nu_.head(m);
+    solution_.scaled_multipliers = std::exp(p * (std::log(beta) - std::log(largest))) * stacked_nu_.head(m);
   } else {
     solution_.cost_log_scale = -std::numeric_limits<double>::infinity();
     solution_.scaled_multipliers.setZero();

@@ -91,12 +91,15 @@ InequalityCheck inequality_check(const Eigen::Ref<const Eigen::MatrixXd>& G,
                                  const Eigen::Ref<const Eigen::VectorXd>& a,
                                  const Eigen::Ref<const Eigen::VectorXd>& lambda) {
   InequalityCheck out;
+  const double largest = a.size() ? std::max(a.maxCoeff(), 0.0) : 0.0;
   for (Eigen::Index k = 0; k < G.rows(); ++k) {
-    double row = 0.0, scale = std::abs(g[k]);
+    double row = 0.0, scale = std::abs(g[k]), strongest = 0.0;
     for (Eigen::Index i = 0; i < G.cols(); ++i) {
       row += G(k, i) * a[i];
       scale += std::abs(G(k, i) * a[i]);
+      strongest = std::max(strongest, std::abs(G(k, i)));
     }
+    scale = std::max(scale, strongest * largest);
     const double slack = g[k] - row;
     out.violation = std::max(out.violation, ratio(std::max(-slack, 0.0), scale));
     if (lambda[k] < 0.0 || !std::isfinite(lambda[k])) out.complementarity = std::numeric_limits<double>::infinity();

@@ -52,8 +52,11 @@ double farkas_margin(const Eigen::Ref<const Eigen::MatrixXd>& E,
                      const Eigen::Ref<const Eigen::VectorXd>& y);
 
 // Inequalities G a <= g with multipliers λ >= 0 at a: the largest violation of a row, relative
-// to max(|g_k|, Σ_i |G_ki a_i|) (what rounding the row can resolve), and the largest
-// complementarity λ_k (g_k - G_k a), relative to λ_k times the same scale.
+// to |g_k| + Σ_i |G_ki a_i| (what rounding the row can resolve), or to max_i |G_ki| · max_i a_i
+// where that is larger (the row's strongest muscle working at the answer's largest activation:
+// a row whose muscles are all at the rounding level of the others, e.g. the scapula's when the
+// forearm alone is asked for a torque, is judged by what it would carry, not by its own noise);
+// and the largest complementarity λ_k (g_k - G_k a), relative to λ_k times the same scale.
 struct InequalityCheck {
   double violation = 0.0;
   double complementarity = 0.0;
