@@ -145,6 +145,7 @@ ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
       stacked_rhs_(axes + inequalities), stacked_b_(axes + inequalities), stacked_row_(axes + inequalities),
       stacked_units_(axes + inequalities), stacked_mu_(Eigen::VectorXd::Zero(axes + inequalities)),
       stacked_nu_(axes + inequalities), interior_mu_(axes + inequalities), interior_y_(muscles),
+      shrunk_stacked_b_(axes + inequalities),
       feasibility_lp_(axes + inequalities, muscles + inequalities),
       feasibility_e_(axes + inequalities, muscles + inequalities), feasibility_b_(axes + inequalities),
       feasibility_c_(Eigen::VectorXd::Zero(muscles + inequalities)), feasibility_lower_(muscles + inequalities),
@@ -194,14 +195,13 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
     throw std::invalid_argument("ActivationSolver::solve: inequality rows differ from the solver's");
   double p = 2.0, log_scale = 0.0;
   if (rows != 0) {
-    const bool dual = power_form(problem, kappa_, p, log_scale) && p > 1.0 && p <= settings.dual_exponent_limit;
-    if (dual) {
+    const bool smooth = power_form(problem, kappa_, p, log_scale) && p > 1.0;
+    if (smooth) {
       solve_with_inequalities(problem, p, log_scale);
     } else {
       solution_.activations.setZero();
-      set_reason("general inequalities (e.g. glenohumeral stability) are handled for Σ a² and power costs "
-                 "with 1 < p <= %g; this cost is not yet solved with them",
-                 settings.dual_exponent_limit);
+      set_reason("general inequalities (e.g. glenohumeral stability) are handled for power costs with p > 1; "
+                 "this cost is not yet solved with them");
     }
   } else if (!power_form(problem, kappa_, p, log_scale)) {
     solve_min_max(problem);

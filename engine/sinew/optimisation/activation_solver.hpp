@@ -83,8 +83,8 @@ class ActivationSolver {
   void report_unsolved(const ActivationProblem& problem, const char* why, const Eigen::VectorXd* ray);
   void set_reason(const char* format, ...);
   // With G a <= g (activation_solver_inequalities.cpp): the dual method over the stacked rows
-  // [A; G], the inequality multipliers kept of one sign; power costs with p up to
-  // dual_exponent_limit.
+  // [A; G], the inequality multipliers kept of one sign, for power costs with p up to
+  // dual_exponent_limit; beyond it the Σ a² answer, finished at p on its binding rows.
   void solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale);
   // nu: stacked_nu_, the multipliers of Σ (κ a / β)^p.
   bool check_with_inequalities(const ActivationProblem& problem, double p, double log_scale, double beta = 1.0);
@@ -116,6 +116,7 @@ class ActivationSolver {
   Eigen::MatrixXd stacked_, stacked_scaled_;
   Eigen::VectorXd stacked_rhs_, stacked_b_, stacked_row_, stacked_units_, stacked_mu_, stacked_nu_;
   Eigen::VectorXd interior_mu_, interior_y_;  // the interior point's answer while it is polished
+  Eigen::VectorXd shrunk_stacked_b_;
   // Phase 1 on [A 0; G I] [a; w] = [τ; g] (feasibility_margin).
   DenseLp feasibility_lp_;
   Eigen::MatrixXd feasibility_e_;

@@ -8,13 +8,18 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "sinew/optimisation/activation_solver.hpp"
 #include "sinew/optimisation/interior_point.hpp"
-#include "sinew/optimisation/row_working_set.hpp"
 #include "sinew/optimisation/scaling.hpp"
 
 namespace sinew {
+
+namespace {
+// Slack (relative) at or below which a row of the start is taken as binding (finish_on_rows).
+constexpr double row_start_binding = 1e-9;
+}  // namespace
 
 void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale) {
   const Eigen::MatrixXd& A = problem.torque_per_activation;
@@ -43,16 +48,33 @@ void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem,
   // Warm from the last solve's multipliers when it had this exponent; a warm start that ends
   // unsolved is retried cold once (a frame loop's previous active set can lead the projected
   // Newton steps astray where a cold start converges: examples/arm_raise at t = 0.6 s).
+  // Exponents beyond the dual's limit: the Σ y² answer names the binding rows and starts the
+  // primal method on them (finish_on_rows), as solve_power starts it from the dual's answer.
+  const bool beyond = p > settings.dual_exponent_limit;
+  const double p_dual = beyond ? 2.0 : p;
   DualStatus status = DualStatus::stalled;
   solution_.iterations = 0;
-  for (bool warm = stable_warm_exponent_ == p;; warm = false) {
+  for (bool warm = stable_warm_exponent_ == p_dual;; warm = false) {
     if (warm) stacked_mu_ = stacked_nu_.cwiseQuotient(stacked_row_);
-    status = stable_newton_.solve(stacked_scaled_, stacked_b_, p, h_, warm, stacked_mu_, y_);
+    status = stable_newton_.solve(stacked_scaled_, stacked_b_, p_dual, h_, warm, stacked_mu_, y_);
     solution_.iterations += stable_newton_.iterations();
     solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
     stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_);
-    stable_warm_exponent_ = status == DualStatus::converged ? p : 0.0;
-    if (status != DualStatus::infeasible && check_with_inequalities(problem, p, log_scale)) return;
+    stable_warm_exponent_ = status == DualStatus::converged ? p_dual : 0.0;
+    if (status != DualStatus::infeasible) {
+      if (!beyond && check_with_inequalities(problem, p, log_scale)) return;
+      if (beyond && status == DualStatus::converged) {
+        interior_y_ = y_;  // (the Σ y² answer is kept as the next solve's warm start)
+        interior_mu_ = stacked_mu_;
+        if (finish_on_rows(problem, p, log_scale, interior_y_, interior_mu_)) {
+          stable_warm_exponent_ = 0.0;  // stacked_nu_ now holds the multipliers at p
+          return;
+        }
+        y_ = interior_y_;
+        stacked_mu_ = interior_mu_;
+        stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_);
+      }
+    }
     stable_warm_exponent_ = 0.0;
     if (!warm) break;
   }
@@ -106,14 +128,27 @@ bool ActivationSolver::solve_interior_point(const ActivationProblem& problem, do
   // IPOPT from the stalled point (interior_point.hpp), then the dual Newton method warm from its
   // multipliers: with the binding rows and the muscles at a bound now known, one or two steps
   // give the exact face solution, where the interior point stops a tolerance short of the bounds.
-  const InteriorPointResult ip =
-      interior_point_power_cost(stacked_scaled_, stacked_b_, axes_, p, h_, y_, stacked_mu_);
+  // Beyond the dual's limit in units where the start's largest activation is 1, so that Σ y^p
+  // is O(1) for IPOPT's absolute tolerances (Σ y^100 at y = 0.5 is 1e-30); the multipliers are
+  // then those of Σ (y/β)^p, which only name the binding rows for finish_on_rows.
+  const bool beyond = p > settings.dual_exponent_limit;
+  double beta = beyond ? y_.maxCoeff() : 1.0;
+  if (!(beta > 0.0)) beta = 1.0;
+  if (beyond) {
+    y_ /= beta;
+    shrunk_stacked_b_ = stacked_b_ / beta;
+    shrunk_h_ = h_ / beta;
+  }
+  const InteriorPointResult ip = interior_point_power_cost(stacked_scaled_, beyond ? shrunk_stacked_b_ : stacked_b_,
+                                                           axes_, p, beyond ? shrunk_h_ : h_, y_, stacked_mu_);
+  y_ *= beta;
   solution_.iterations += ip.iterations;
   solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
   stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_);
   if (!ip.converged) return false;
   interior_mu_ = stacked_mu_;
   interior_y_ = y_;
+  if (beyond) return finish_on_rows(problem, p, log_scale, interior_y_, interior_mu_);
   const DualStatus polish = stable_newton_.solve(stacked_scaled_, stacked_b_, p, h_, true, stacked_mu_, y_);
   solution_.iterations += stable_newton_.iterations();
   if (polish != DualStatus::infeasible) {
@@ -132,14 +167,105 @@ bool ActivationSolver::solve_interior_point(const ActivationProblem& problem, do
 
 bool ActivationSolver::finish_on_rows(const ActivationProblem& problem, double p, double log_scale,
                                       const Eigen::VectorXd& y, const Eigen::VectorXd& mu) {
-  y_ = y;
-  stacked_mu_ = mu;
-  const RowWorkingSetResult finish = solve_on_row_working_set(
-      stacked_scaled_, stacked_b_, axes_, p, h_, settings.dual_exponent_limit, &stacked_units_, y_, stacked_mu_);
-  solution_.iterations += finish.iterations;
-  solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
-  stacked_nu_ = stacked_row_.cwiseProduct(stacked_mu_) / finish.beta;
-  return finish.converged && check_with_inequalities(problem, p, log_scale, finish.beta);
+  // A working set over the inequality rows (a primal–dual active-set method on the rows;
+  // Nocedal & Wright 2006, §16.5, with the bounds left to the inner solver): the rows taken as
+  // binding are held as equalities, and that problem, which has no inequalities, is solved by
+  // a solver of its size with every method and check of the equality-only path (the dual, the
+  // primal active-set and the barrier methods: exact where the projected dual over all rows
+  // stalls at a kink and where an interior point stops a tolerance short of the binding rows).
+  // Then the most violated slack row joins, or the held row whose multiplier has the wrong
+  // sign leaves, and again; there are few rows (~20). Allocates: it runs only where the dual
+  // method with inequalities has not given the answer.
+  const Eigen::Index m = axes_, k = inequalities_;
+  const Eigen::MatrixXd& G = problem.inequality_matrix;
+  const Eigen::VectorXd& g = problem.inequality_bounds;
+  std::vector<char> held(static_cast<std::size_t>(k));
+  // The start's binding rows: those whose slack is below their multiplier's weight (both
+  // relative; the strict-complementarity indicator of El-Bakry, Tapia & Zhang 1994, J Optim
+  // Theory Appl 81:163, which reads an interior point's active set), or met to rounding.
+  auto slack = [&](Eigen::Index j, const Eigen::VectorXd& at) {  // stacked row j, scaled units
+    const double extent = std::abs(stacked_b_[j]) + stacked_scaled_.row(j).cwiseAbs().dot(at.cwiseAbs());
+    return extent > 0.0 ? (stacked_b_[j] - stacked_scaled_.row(j).dot(at)) / extent : 0.0;
+  };
+  double weight_scale = 0.0;
+  for (Eigen::Index j = 0; j < m + k; ++j)
+    weight_scale = std::max(weight_scale, std::abs(mu[j]) * stacked_scaled_.row(j).cwiseAbs().maxCoeff());
+  for (Eigen::Index r = 0; r < k; ++r) {
+    const Eigen::Index j = m + r;
+    const double weight = weight_scale > 0.0
+                              ? -std::min(mu[j], 0.0) * stacked_scaled_.row(j).cwiseAbs().maxCoeff() / weight_scale
+                              : 0.0;
+    const double s = slack(j, y);
+    held[static_cast<std::size_t>(r)] = s <= row_start_binding || s <= weight;
+  }
+  ActivationProblem face = problem;
+  face.inequality_matrix.resize(0, muscles_);
+  face.inequality_bounds.resize(0);
+  const int max_passes = 2 * static_cast<int>(k) + 2;
+  for (int pass = 0; pass < max_passes; ++pass) {
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index r = 0; r < k; ++r)
+      if (held[static_cast<std::size_t>(r)]) rows.push_back(r);
+    const Eigen::Index w = static_cast<Eigen::Index>(rows.size());
+    face.torque_per_activation.resize(m + w, muscles_);
+    face.torques.resize(m + w);
+    face.torque_per_activation.topRows(m) = problem.torque_per_activation;
+    face.torques.head(m) = problem.torques;
+    for (Eigen::Index r = 0; r < w; ++r) {
+      face.torque_per_activation.row(m + r) = G.row(rows[static_cast<std::size_t>(r)]);
+      face.torques[m + r] = g[rows[static_cast<std::size_t>(r)]];
+    }
+    ActivationSolver inner(static_cast<int>(m + w), muscles_);
+    inner.settings = settings;
+    const ActivationSolution& s = inner.solve(face);
+    solution_.iterations += s.iterations;
+    if (s.status != SolveStatus::optimal) return false;
+    solution_.activations = s.activations;
+    // The multipliers of the cost over its largest term (the inner check's), as the stacked ν
+    // of Σ (κ a / β)^p with β the largest κ a; the slack rows' are 0.
+    double beta = 0.0;
+    for (Eigen::Index i = 0; i < muscles_; ++i) beta = std::max(beta, kappa_[i] * s.activations[i]);
+    if (!(beta > 0.0)) beta = 1.0;
+    stacked_nu_.setZero();
+    stacked_nu_.head(m) = s.scaled_multipliers.head(m);
+    for (Eigen::Index r = 0; r < w; ++r) stacked_nu_[m + rows[static_cast<std::size_t>(r)]] = s.scaled_multipliers[m + r];
+    // The most violated slack row joins; else the held row of the most wrong sign (ν > 0) leaves.
+    y_ = kappa_.cwiseProduct(s.activations);
+    Eigen::Index join = -1, leave = -1;
+    double worst_violation = settings.tolerances.torque, worst_sign = settings.tolerances.kkt;
+    double nu_scale = 0.0;
+    for (Eigen::Index j = 0; j < m + k; ++j)
+      nu_scale = std::max(nu_scale, std::abs(stacked_nu_[j]) * stacked_.row(j).cwiseAbs().maxCoeff());
+    for (Eigen::Index r = 0; r < k; ++r) {
+      if (!held[static_cast<std::size_t>(r)]) {
+        double row = 0.0, extent = std::abs(g[r]), strongest = 0.0;  // as inequality_check
+        for (Eigen::Index i = 0; i < muscles_; ++i) {
+          row += G(r, i) * s.activations[i];
+          extent += std::abs(G(r, i) * s.activations[i]);
+          strongest = std::max(strongest, std::abs(G(r, i)));
+        }
+        extent = std::max(extent, strongest * s.activations.maxCoeff());
+        const double violation = extent > 0.0 ? (row - g[r]) / extent : 0.0;
+        if (violation > worst_violation) {
+          worst_violation = violation;
+          join = r;
+        }
+      } else if (nu_scale > 0.0) {
+        const double wrong = stacked_nu_[m + r] * G.row(r).cwiseAbs().maxCoeff() / nu_scale;
+        if (wrong > worst_sign) {
+          worst_sign = wrong;
+          leave = r;
+        }
+      }
+    }
+    if (join < 0 && leave < 0) {
+      for (Eigen::Index r = 0; r < k; ++r) stacked_nu_[m + r] = std::min(stacked_nu_[m + r], 0.0);
+      return check_with_inequalities(problem, p, log_scale, beta);
+    }
+    if (join >= 0) held[static_cast<std::size_t>(join)] = 1;
+    else held[static_cast<std::size_t>(leave)] = 0;
+  }
+  return false;
 }
 
 double ActivationSolver::feasibility_margin(const ActivationProblem& problem) {

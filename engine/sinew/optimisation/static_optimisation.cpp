@@ -14,7 +14,7 @@ bool stability_supported(Cost cost, double exponent) {
     case Cost::sum_squares:
     case Cost::force_ratio_squared: return true;
     case Cost::sum_power:
-    case Cost::stress: return exponent > 1.0 && exponent <= ActivationSolverSettings{}.dual_exponent_limit;
+    case Cost::stress: return exponent > 1.0;
     case Cost::min_max: return false;
   }
   return false;
