@@ -153,6 +153,8 @@ TEST(Claims, NotConvergedCarriesAReason) {
   ActivationSolver solver(axes, muscles);
   solver.newton_settings().max_iterations = 0;  // no Newton step at all
   solver.barrier_method().max_iterations = 0;
+  solver.primal_method().max_iterations = 0;
+  solver.settings.exponent_continuation = false;
   ActivationProblem p = test::make_problem(r.A, r.tau);
   p.cost = Cost::sum_power;
   p.exponent = 1.5;

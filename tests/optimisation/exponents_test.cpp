@@ -13,6 +13,7 @@
 #include "sinew/model/load_model.hpp"
 #include "sinew/optimisation/model_problem.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
+#include "sinew/optimisation/primal_newton.hpp"
 
 namespace sinew {
 namespace {
@@ -265,6 +266,65 @@ TEST(Exponents, StressCostConverges) {
     }
   }
   worst.print("stress");
+}
+
+}  // namespace
+}  // namespace sinew
+
+namespace sinew {
+namespace {
+
+// The primal active-set method's release rule on a case worked by hand: min y1^p + y2^p with
+// y1 + y2 = 1 from y = (1, 0). On the face y2 = 0 the multiplier is μ = p (∇f_1 = p y1^(p-1) =
+// p), so y2's bound multiplier is ∇f_2 - μ = -p < 0: the bound holds y2 back and must be
+// released; the answer is y = (1/2, 1/2). From y = (0, 1) with y2's column negative (y1 - y2 = 1
+// has the answer y = (1, 0)), y2 = 0 is right and stays.
+TEST(PrimalNewton, ReleasesABoundWhoseMultiplierHasTheWrongSignAndKeepsOneWithTheRightSign) {
+  for (double p : {2.0, 3.0, 6.0}) {
+    PrimalNewton primal(1, 2);
+    Eigen::MatrixXd M(1, 2);
+    M << 1.0, 1.0;
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(1), h = Eigen::VectorXd::Ones(2), y(2), mu(1);
+    y << 1.0, 0.0;
+    ASSERT_EQ(primal.solve(M, b, p, h, y, mu), PrimalStatus::converged) << p;
+    EXPECT_NEAR(y[0], 0.5, 1e-12) << p;
+    EXPECT_NEAR(y[1], 0.5, 1e-12) << p;
+    EXPECT_NEAR(mu[0], p * std::pow(0.5, p - 1.0), 1e-12) << p;
+    M << 1.0, -1.0;
+    y << 1.0, 0.0;
+    ASSERT_EQ(primal.solve(M, b, p, h, y, mu), PrimalStatus::converged) << p;
+    EXPECT_EQ(y[1], 0.0) << p;
+    EXPECT_NEAR(y[0], 1.0, 1e-12) << p;
+  }
+}
+
+// Beyond the barrier method's reach on the default model (it stalls for p = 15 on 10 N·m of
+// elbow flexion at 90°, every seed axis constrained), the continuation in p gives the answer.
+TEST(Exponents, ContinuationInTheExponentFinishesWhereTheBarrierStalls) {
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  data.q[model.coordinate_index("UH")] = M_PI / 2.0;
+  evaluate(model, data);
+  const std::vector<int> axes_used = default_constrained_axes(model);
+  ActivationProblem problem;
+  make_activation_problem(model, static_cast<int>(axes_used.size()), problem);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
+  tau[model.coordinate_index("UH")] = 10.0;
+  fill_activation_problem(model, data, axes_used, tau, problem);
+  problem.cost = Cost::sum_power;
+  problem.exponent = 15.0;
+  const Eigen::Index n = problem.torque_per_activation.cols();
+  ActivationSolver without(static_cast<int>(axes_used.size()), static_cast<int>(n));
+  without.settings.exponent_continuation = false;
+  EXPECT_NE(without.solve(problem).status, SolveStatus::optimal);  // the case the continuation is for
+  ActivationSolver solver(static_cast<int>(axes_used.size()), static_cast<int>(n));
+  const ActivationSolution& s = solver.solve(problem);
+  ASSERT_EQ(s.status, SolveStatus::optimal) << s.reason;
+  double beta = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) beta = std::max(beta, s.activations[i]);
+  const Eigen::VectorXd w = Eigen::VectorXd::Constant(n, std::pow(1.0 / beta, 15.0));
+  EXPECT_LT(torque_error(problem.torque_per_activation, problem.torques, s.activations), kkt_tolerance);
+  EXPECT_LT(kkt_error(problem.torque_per_activation, w, 15.0, s.activations, s.scaled_multipliers), kkt_tolerance);
 }
 
 }  // namespace

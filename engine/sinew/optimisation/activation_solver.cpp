@@ -28,6 +28,8 @@ constexpr double interior_margins[] = {1e-3, 1e-9};
 // From an unfinished barrier point, activations below these fractions of the largest (or this
 // close to their upper bound, relative) start the primal active-set method at the bound.
 constexpr double crossover_snaps[] = {1e-6, 1e-4, 1e-2};
+// Ratio of successive exponents in the continuation (solve_by_continuation).
+constexpr double continuation_ratio = 1.2;
 
 double weight(const ActivationProblem& problem, Eigen::Index i) {
   return problem.weights.size() ? problem.weights[i] : 1.0;
@@ -372,14 +374,40 @@ void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p,
   nu_ = row_.cwiseProduct(mu_);  // ν of Σ (κ a / β)^p
   if (check_power(problem, p, log_scale, barrier_.beta())) return;
   if (cross_over(problem, p, log_scale)) return;
+  // For large p (50 on the default model) the barrier stalls far from the answer and its point
+  // names no face the finish can use: continuation in p from Σ y² instead.
+  if (settings.exponent_continuation && solve_by_continuation(problem, p, log_scale)) return;
   char why[220];
   std::snprintf(why, sizeof why,
-                "the barrier method %s after %d Newton steps, then the active-set finish left "
-                "torque residual %.2g and KKT residual %.2g (tolerances %.0e, %.0e)",
+                "the barrier method %s after %d Newton steps, then the active-set finish and the continuation "
+                "in p left torque residual %.2g and KKT residual %.2g (tolerances %.0e, %.0e)",
                 status == BarrierStatus::converged ? "converged" : "stalled", barrier_.iterations(),
                 solution_.check.torque, solution_.check.optimality, settings.tolerances.torque,
                 settings.tolerances.kkt);
   report_unsolved(problem, why, nullptr);
+}
+
+bool ActivationSolver::solve_by_continuation(const ActivationProblem& problem, double p, double log_scale) {
+  // Continuation in the exponent: from the exact Σ y² answer, the primal active-set method at
+  // p_k = 1.5 p_(k-1) from the answer at p_(k-1), up to p. Each step changes the answer little,
+  // so each primal solve starts near its answer; the intermediate answers are not claims (only
+  // the last, at p, is checked).
+  const DualStatus start = newton_.solve(*matrix_, b_, 2.0, h_, false, mu_, y_);
+  solution_.iterations += newton_.iterations();
+  warm_exponent_ = 0.0;
+  if (start != DualStatus::converged) return false;
+  for (double q = std::min(p, 2.0 * continuation_ratio); q < p; q = std::min(p, q * continuation_ratio)) {
+    double beta = y_.maxCoeff();
+    if (!(beta > 0.0)) beta = 1.0;
+    y_ /= beta;
+    shrunk_b_ = b_ / beta;
+    shrunk_h_ = h_ / beta;
+    const PrimalStatus status = primal_.solve(*matrix_, shrunk_b_, q, shrunk_h_, y_, mu_);
+    solution_.iterations += primal_.iterations();
+    y_ *= beta;
+    if (status != PrimalStatus::converged) return false;
+  }
+  return solve_primal(problem, p, log_scale);
 }
 
 bool ActivationSolver::cross_over(const ActivationProblem& problem, double p, double log_scale) {

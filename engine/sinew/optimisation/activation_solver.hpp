@@ -46,6 +46,9 @@ struct ActivationSolverSettings {
   // With inequalities: where the dual Newton method stalls, IPOPT (interior_point.hpp), which
   // allocates and takes milliseconds; false leaves such requests not_converged.
   bool interior_point_fallback = true;
+  // Without inequalities, where the barrier method and its finish fail (large p): the primal
+  // active-set method along exponents rising from 2 (solve_by_continuation); false skips it.
+  bool exponent_continuation = true;
   ClaimTolerances tolerances;
 };
 
@@ -64,12 +67,15 @@ class ActivationSolver {
 
   DualNewtonSettings& newton_settings() { return newton_.settings; }
   BarrierMethod& barrier_method() { return barrier_; }
+  PrimalNewton& primal_method() { return primal_; }
   ActivationSolverSettings settings;
 
  private:
   void solve_power(const ActivationProblem& problem, double p, double log_scale);
   bool solve_primal(const ActivationProblem& problem, double p, double log_scale);
   void solve_barrier(const ActivationProblem& problem, double p, double log_scale);
+  // Where the barrier and its finish fail: the primal method along exponents rising from 2.
+  bool solve_by_continuation(const ActivationProblem& problem, double p, double log_scale);
   // From an unfinished barrier point (y_, mu_): the primal method on the faces it suggests.
   bool cross_over(const ActivationProblem& problem, double p, double log_scale);
   void solve_linear(const ActivationProblem& problem, double log_scale);

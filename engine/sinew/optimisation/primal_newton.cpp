@@ -202,8 +202,8 @@ PrimalStatus PrimalNewton::solve(const Eigen::MatrixXd& M, const Eigen::VectorXd
       // Free muscles: the relative complementarity of certificates.hpp's power_kkt_error (a
       // muscle at 1e-16 that only wants to go down is as good as at its bound).
       if (at == 0) face_error = std::max(face_error, (z > 0.0 ? z * y[i] : -z * (h[i] - y[i])) / h[i]);
-      else if (-at * z > worst_release && i != held) {  // at 0 wants z >= 0, at h wants z <= 0
-        worst_release = -at * z;
+      else if (at * z > worst_release && i != held) {  // at 0 wants z >= 0, at h wants z <= 0
+        worst_release = at * z;
         release = i;
       }
     }
