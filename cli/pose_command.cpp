@@ -51,7 +51,7 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
   settings.stability = !options.loads.no_stability;
   settings.girdle = options.loads.girdle_equilibrium(model);
   settings.balance_sc_y = options.loads.balance_sc_y;
-  if (!(settings.girdle && stability_supported(criterion.cost, criterion.exponent)))
+  if (!settings.girdle)
     settings.axes = options.loads.constrained_axes(model);
   PostureSolver solver(model, data, settings);
   const std::vector<int>& axes = solver.axes();

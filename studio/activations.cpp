@@ -57,7 +57,7 @@ PostureSolveOptions solve_options(const Document& doc) {
   std::vector<int> seed = default_constrained_axes(m);
   std::sort(seed.begin(), seed.end());
   o.girdle = has_girdle_equilibrium(m) && axes == seed;
-  if (!(o.girdle && stability_supported(o.cost, o.exponent))) o.axes = axes;
+  if (!o.girdle) o.axes = axes;
   return o;
 }
 

@@ -267,7 +267,7 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   settings.girdle = girdle_balanced(model, seven_axes, axes_names.has_value(), balance_sc_y, false,
                                     {call, "seven_axes", "axes", "balance_sc_y"});
   settings.balance_sc_y = balance_sc_y;
-  if (!(settings.girdle && stability_supported(criterion.cost, criterion.exponent)))
+  if (!settings.girdle)
     settings.axes = parse_axes(call, model, axes_names);
   PostureSolver solver(model, data, settings);
   const std::vector<int>& axes = solver.axes();

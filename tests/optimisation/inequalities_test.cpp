@@ -170,3 +170,90 @@ TEST(Inequalities, TorquesOutOfReachStillSayWhichAxes) {
 
 }  // namespace
 }  // namespace sinew
+
+namespace sinew {
+namespace {
+
+// Exponents beyond the dual's limit with the rows (the Σ a² answer's binding rows, then the
+// working set over the rows with the equality-only solver): the test's own KKT check and IPOPT.
+TEST(Inequalities, HigherExponentsOverRandomProblems) {
+  ActivationSolver solver(axes, muscles, rows);
+  int solved = 0, binding = 0, compared = 0;
+  for (double p : {4.0, 6.0, 10.0}) {
+    std::mt19937 rng(static_cast<unsigned>(13 * p));
+    for (int n = 0; n < 20; ++n) {
+      const Instance x = random_instance(rng, p);
+      const ActivationSolution& s = solver.solve(x.problem);
+      ASSERT_EQ(s.status, SolveStatus::optimal) << "p " << p << " #" << n << ": " << s.reason;
+      const Errors e = errors(x.problem, p, s);
+      EXPECT_LT(e.torque, kkt_tolerance) << p;
+      EXPECT_LT(e.kkt, kkt_tolerance) << p;
+      EXPECT_LT(e.violation, kkt_tolerance) << p;
+      EXPECT_LT(e.complementarity, kkt_tolerance) << p;
+      binding += e.binding;
+      ++solved;
+      if (n >= 5) continue;
+      Eigen::VectorXd reference;
+      if (!test::ipopt_power_cost(x.problem.torque_per_activation, x.problem.torques, x.problem.inequality_matrix,
+                                  x.problem.inequality_bounds, Eigen::VectorXd::Ones(muscles), p,
+                                  Eigen::VectorXd::Ones(muscles), reference))
+        continue;
+      EXPECT_LT((s.activations - reference).lpNorm<Eigen::Infinity>(), ipopt_tolerance) << "p " << p << " #" << n;
+      ++compared;
+    }
+  }
+  EXPECT_GT(binding, solved);
+  EXPECT_GE(compared, 10);
+}
+
+// The LP criteria with the rows, against CLP on the same LP: Σ a (sum_power, p = 1) and
+// min max a; the objective to 1e-9 (relative), the rows and the torques met.
+TEST(Inequalities, LinearAndMinMaxCriteriaAgainstClp) {
+  ActivationSolver solver(axes, muscles, rows);
+  std::mt19937 rng(29);
+  int solved = 0;
+  for (int n = 0; n < 40; ++n) {
+    Instance x = random_instance(rng, 2.0);
+    const bool min_max = n % 2 == 1;
+    x.problem.cost = min_max ? Cost::min_max : Cost::sum_power;
+    x.problem.exponent = 1.0;
+    const ActivationSolution& s = solver.solve(x.problem);
+    ASSERT_EQ(s.status, SolveStatus::optimal) << (min_max ? "min_max" : "linear") << " #" << n << ": " << s.reason;
+    const Eigen::MatrixXd& A = x.problem.torque_per_activation;
+    const Eigen::MatrixXd& G = x.problem.inequality_matrix;
+    const Errors e = errors(x.problem, 2.0, s);  // (its torque and row parts only)
+    EXPECT_LT(e.torque, kkt_tolerance);
+    EXPECT_LT(e.violation, kkt_tolerance);
+    // CLP: columns a (and t), rows A a = τ, G a <= g (and a_i - t <= 0).
+    const Eigen::Index cols = muscles + (min_max ? 1 : 0), lp_rows = axes + rows + (min_max ? muscles : 0);
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(lp_rows, cols);
+    Eigen::VectorXd lower(lp_rows), upper(lp_rows), c(cols), col_lower = Eigen::VectorXd::Zero(cols),
+        col_upper = Eigen::VectorXd::Ones(cols), reference;
+    E.topLeftCorner(axes, muscles) = A;
+    E.block(axes, 0, rows, muscles) = G;
+    lower << x.problem.torques, Eigen::VectorXd::Constant(lp_rows - axes, -1e30);
+    upper.head(axes) = x.problem.torques;
+    upper.segment(axes, rows) = x.problem.inequality_bounds;
+    if (min_max) {
+      for (Eigen::Index i = 0; i < muscles; ++i) {
+        E(axes + rows + i, i) = 1.0;
+        E(axes + rows + i, muscles) = -1.0;
+      }
+      upper.tail(muscles).setZero();
+      c.setZero();
+      c[muscles] = 1.0;
+    } else {
+      c.setOnes();
+    }
+    double objective = 0.0;
+    ASSERT_EQ(test::clp_solve(E, lower, upper, c, col_lower, col_upper, reference, objective),
+              test::ClpResult::optimal);
+    const double ours = min_max ? s.activations.maxCoeff() : s.activations.sum();
+    EXPECT_NEAR(ours, objective, 1e-9 * std::abs(objective)) << (min_max ? "min_max" : "linear") << " #" << n;
+    ++solved;
+  }
+  EXPECT_EQ(solved, 40);
+}
+
+}  // namespace
+}  // namespace sinew

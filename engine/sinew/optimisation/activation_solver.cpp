@@ -134,11 +134,17 @@ std::string validate(const ActivationProblem& problem) {
 
 ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
     : axes_(axes), muscles_(muscles), newton_(axes, muscles), primal_(axes, muscles), barrier_(axes, muscles),
-      linear_lp_(axes, muscles), min_max_lp_(axes + muscles, 2 * muscles + 1),
-      min_max_e_(Eigen::MatrixXd::Zero(axes + muscles, 2 * muscles + 1)), scaled_(axes, muscles),
-      min_max_b_(Eigen::VectorXd::Zero(axes + muscles)), min_max_duals_(axes + muscles),
-      min_max_c_(2 * muscles + 1), min_max_lower_(Eigen::VectorXd::Zero(2 * muscles + 1)),
-      min_max_upper_(2 * muscles + 1), kappa_(muscles), row_(axes), b_(axes), h_(muscles),
+      linear_lp_(axes + inequalities, muscles + inequalities),
+      min_max_lp_(axes + muscles + inequalities, 2 * muscles + 1 + inequalities),
+      linear_e_(Eigen::MatrixXd::Zero(axes + inequalities, muscles + inequalities)),
+      linear_b_(axes + inequalities), linear_c_(Eigen::VectorXd::Zero(muscles + inequalities)),
+      linear_lower_(Eigen::VectorXd::Zero(muscles + inequalities)), linear_upper_(muscles + inequalities),
+      linear_duals_(axes + inequalities),
+      min_max_e_(Eigen::MatrixXd::Zero(axes + muscles + inequalities, 2 * muscles + 1 + inequalities)),
+      scaled_(axes, muscles), min_max_b_(Eigen::VectorXd::Zero(axes + muscles + inequalities)),
+      min_max_duals_(axes + muscles + inequalities), min_max_c_(2 * muscles + 1 + inequalities),
+      min_max_lower_(Eigen::VectorXd::Zero(2 * muscles + 1 + inequalities)),
+      min_max_upper_(2 * muscles + 1 + inequalities), kappa_(muscles), row_(axes), b_(axes), h_(muscles),
       y_(muscles), torque_units_(Eigen::VectorXd::Ones(axes)), mu_(Eigen::VectorXd::Zero(axes)), nu_(Eigen::VectorXd::Zero(axes)), ray_(axes),
       residual_(axes), ones_(Eigen::VectorXd::Ones(muscles)), zeros_(Eigen::VectorXd::Zero(muscles)),
       upper_(Eigen::VectorXd::Ones(muscles)), nearest_a_(muscles), shrunk_b_(axes), shrunk_h_(muscles), barrier_point_(muscles),
@@ -197,14 +203,9 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
     throw std::invalid_argument("ActivationSolver::solve: inequality rows differ from the solver's");
   double p = 2.0, log_scale = 0.0;
   if (rows != 0) {
-    const bool smooth = power_form(problem, kappa_, p, log_scale) && p > 1.0;
-    if (smooth) {
-      solve_with_inequalities(problem, p, log_scale);
-    } else {
-      solution_.activations.setZero();
-      set_reason("general inequalities (e.g. glenohumeral stability) are handled for power costs with p > 1; "
-                 "this cost is not yet solved with them");
-    }
+    if (!power_form(problem, kappa_, p, log_scale)) solve_min_max(problem);
+    else if (p == 1.0) solve_linear(problem, log_scale);
+    else solve_with_inequalities(problem, p, log_scale);
   } else if (!power_form(problem, kappa_, p, log_scale)) {
     solve_min_max(problem);
   } else if (p == 1.0) {
@@ -440,13 +441,42 @@ bool ActivationSolver::cross_over(const ActivationProblem& problem, double p, do
 }
 
 void ActivationSolver::solve_linear(const ActivationProblem& problem, double log_scale) {
-  const LpStatus status = linear_lp_.solve(problem.torque_per_activation, problem.torques, kappa_,
-                                           zeros_, upper_);
+  const Eigen::Index m = axes_, n = muscles_, k = problem.inequality_matrix.rows();
+  LpStatus status;
+  if (k == 0) {
+    status = linear_lp_.solve(problem.torque_per_activation, problem.torques, kappa_, zeros_, upper_);
+  } else {
+    // G a + r = g, 0 <= r <= W_k (more slack than any box activation leaves, as feasibility_margin).
+    const Eigen::MatrixXd& G = problem.inequality_matrix;
+    linear_e_.setZero();
+    linear_e_.topLeftCorner(m, n) = problem.torque_per_activation;
+    linear_e_.bottomLeftCorner(k, n) = G;
+    linear_e_.bottomRightCorner(k, k).setIdentity();
+    linear_b_.head(m) = problem.torques;
+    linear_b_.tail(k) = problem.inequality_bounds;
+    linear_c_.head(n) = kappa_;
+    linear_upper_.head(n) = upper_;
+    for (Eigen::Index j = 0; j < k; ++j)
+      linear_upper_[n + j] = std::abs(problem.inequality_bounds[j]) + G.row(j).cwiseAbs().sum() + 1.0;
+    status = linear_lp_.solve(linear_e_, linear_b_, linear_c_, linear_lower_, linear_upper_);
+  }
   solution_.iterations = linear_lp_.iterations();
-  solution_.activations = linear_lp_.x();
-  linear_lp_.duals(nu_);
-  if (status == LpStatus::optimal && check_power(problem, 1.0, log_scale, 1.0)) return;
-  if (status == LpStatus::infeasible) {
+  solution_.activations = linear_lp_.x().head(n);
+  if (k == 0) {
+    linear_lp_.duals(nu_);
+    if (status == LpStatus::optimal && check_power(problem, 1.0, log_scale, 1.0)) return;
+  } else {
+    linear_lp_.duals(linear_duals_);
+    stack_rows(problem);
+    stacked_nu_ = linear_duals_;
+    if (status == LpStatus::optimal && check_with_inequalities(problem, 1.0, log_scale)) return;
+  }
+  if (status == LpStatus::infeasible && k != 0 && linear_lp_.check().farkas > settings.tolerances.farkas) {
+    solution_.check.farkas = linear_lp_.check().farkas;
+    rows_infeasible(problem);
+    return;
+  }
+  if (status == LpStatus::infeasible && k == 0) {
     ray_ = nu_;
     report_unsolved(problem, "the simplex method found the request infeasible", &ray_);
     return;
@@ -460,69 +490,101 @@ void ActivationSolver::solve_linear(const ActivationProblem& problem, double log
 }
 
 void ActivationSolver::solve_min_max(const ActivationProblem& problem) {
-  const Eigen::Index m = axes_, n = muscles_;
-  // min t  s.t.  A a = τ,  w_i a_i - t + s_i = 0,  0 <= a <= 1,  t, s in [0, max w].
+  const Eigen::Index m = axes_, n = muscles_, k = problem.inequality_matrix.rows();
+  const Eigen::Index rows = m + n + k, cols = 2 * n + 1 + k;
+  // min t  s.t.  A a = τ,  w_i a_i - t + s_i = 0,  G a + r = g,  0 <= a <= 1,  t, s in [0, max w],
+  // 0 <= r <= W_k (as solve_linear).
   double t_max = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) t_max = std::max(t_max, weight(problem, i));
+  kappa_.setOnes();  // (power_form leaves κ for min_max; the Σ a² steps below use the plain units)
   min_max_e_.topLeftCorner(m, n) = problem.torque_per_activation;
   min_max_b_.head(m) = problem.torques;
   min_max_c_.setZero();
   min_max_c_[n] = 1.0;
   min_max_upper_.head(n).setOnes();
-  min_max_upper_.tail(n + 1).setConstant(t_max);
+  min_max_upper_.segment(n, n + 1).setConstant(t_max);
   for (Eigen::Index i = 0; i < n; ++i) {
     min_max_e_(m + i, i) = weight(problem, i);
     min_max_e_(m + i, n) = -1.0;
     min_max_e_(m + i, n + 1 + i) = 1.0;
   }
-  const LpStatus status = min_max_lp_.solve(min_max_e_, min_max_b_, min_max_c_, min_max_lower_,
-                                            min_max_upper_);
+  if (k != 0) {
+    const Eigen::MatrixXd& G = problem.inequality_matrix;
+    min_max_e_.block(m + n, 0, k, n) = G;
+    min_max_e_.block(m + n, 2 * n + 1, k, k).setIdentity();
+    min_max_b_.segment(m + n, k) = problem.inequality_bounds;
+    for (Eigen::Index j = 0; j < k; ++j)
+      min_max_upper_[2 * n + 1 + j] = std::abs(problem.inequality_bounds[j]) + G.row(j).cwiseAbs().sum() + 1.0;
+  }
+  const LpStatus status = min_max_lp_.solve(min_max_e_.topLeftCorner(rows, cols), min_max_b_.head(rows),
+                                            min_max_c_.head(cols), min_max_lower_.head(cols),
+                                            min_max_upper_.head(cols));
   solution_.iterations = min_max_lp_.iterations();
   warm_exponent_ = 0.0;  // μ will belong to the tie-break problem
-  min_max_lp_.duals(min_max_duals_);  // the axis rows come first
+  min_max_lp_.duals(min_max_duals_.head(rows));  // the axis rows come first
   solution_.activations = min_max_lp_.x().head(n);
   if (status != LpStatus::optimal) {
+    if (status == LpStatus::infeasible && k != 0 && min_max_lp_.check().farkas > settings.tolerances.farkas) {
+      solution_.check.farkas = min_max_lp_.check().farkas;
+      rows_infeasible(problem);
+      return;
+    }
     ray_ = min_max_duals_.head(m);
     char why[200];
     const LpCheck& c = min_max_lp_.check();
     std::snprintf(why, sizeof why,
                   "the min/max simplex ended %s (row residual %.2g, duality gap %.2g; tolerances %.0e, %.0e)",
                   to_string(status), c.residual, c.gap, settings.tolerances.torque, settings.tolerances.gap);
-    report_unsolved(problem, why, status == LpStatus::infeasible ? &ray_ : nullptr);
+    report_unsolved(problem, why, status == LpStatus::infeasible && k == 0 ? &ray_ : nullptr);
     return;
   }
-  // The LP optimum is rarely unique: among activations within t*, take the least Σ a².
+  // The LP optimum is rarely unique: among activations within t*, take the least Σ a² (with
+  // the rows: by the dual method over them, as solve_with_inequalities).
   const double t = min_max_lp_.objective() * (1.0 + min_max_slack);
   const double lower_bound = min_max_lp_.check().dual_bound;  // proven: no activations do better
   for (Eigen::Index i = 0; i < n; ++i) {
     upper_[i] = std::min(1.0, t / weight(problem, i));
     kappa_[i] = 1.0;
   }
-  scale(problem, upper_);
-  const DualStatus tie = newton_.solve(*matrix_, b_, 2.0, h_, false, mu_, y_);
-  solution_.iterations += newton_.iterations();
+  DualStatus tie;
+  if (k == 0) {
+    scale(problem, upper_);
+    tie = newton_.solve(*matrix_, b_, 2.0, h_, false, mu_, y_);
+    solution_.iterations += newton_.iterations();
+  } else {
+    stack_rows(problem);
+    tie = stable_newton_.solve(stacked_scaled_, stacked_b_, 2.0, h_, false, stacked_mu_, y_);
+    solution_.iterations += stable_newton_.iterations();
+    stable_warm_exponent_ = 0.0;
+  }
   upper_.setOnes();
   SolveCheck& c = solution_.check;
+  solution_.inequality_multipliers.setZero();
   auto claim = [&](const Eigen::Ref<const Eigen::VectorXd>& a) {
     solution_.activations = a.cwiseMin(1.0).cwiseMax(0.0);
     double largest = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) largest = std::max(largest, weight(problem, i) * solution_.activations[i]);
     c.torque = relative_residual(problem.torque_per_activation, problem.torques, solution_.activations, residual_);
     c.bounds = bound_violation(solution_.activations, zeros_, ones_);
+    if (k != 0)
+      c.inequality = inequality_check(problem.inequality_matrix, problem.inequality_bounds, solution_.activations,
+                                      solution_.inequality_multipliers).violation;
     const double excess = std::max(largest - lower_bound, 0.0);
     c.optimality = excess == 0.0 ? 0.0 : excess / std::max(largest, std::abs(lower_bound));
-    return c.torque <= settings.tolerances.torque && c.bounds <= 0.0 && c.optimality <= settings.tolerances.gap;
+    return c.torque <= settings.tolerances.torque && c.bounds <= 0.0 && c.inequality <= settings.tolerances.torque &&
+           c.optimality <= settings.tolerances.gap;
   };
   if ((tie == DualStatus::converged && claim(y_)) || claim(min_max_lp_.x().head(n))) {
     solution_.status = SolveStatus::optimal;
     solution_.axis_multipliers = min_max_duals_.head(m);
+    if (k != 0) solution_.inequality_multipliers = (-min_max_duals_.segment(m + n, k)).cwiseMax(0.0);
     return;
   }
   char why[200];
   std::snprintf(why, sizeof why,
-                "the min/max answer failed its check: torque residual %.2g, max w a above the proven "
-                "bound by %.2g (tolerances %.0e, %.0e)",
-                c.torque, c.optimality, settings.tolerances.torque, settings.tolerances.gap);
+                "the min/max answer failed its check: torque residual %.2g, inequality violation %.2g, max w a above "
+                "the proven bound by %.2g (tolerances %.0e, %.0e)",
+                c.torque, c.inequality, c.optimality, settings.tolerances.torque, settings.tolerances.gap);
   report_unsolved(problem, why, nullptr);
 }
 

@@ -78,8 +78,11 @@ class ActivationSolver {
   bool solve_by_continuation(const ActivationProblem& problem, double p, double log_scale);
   // From an unfinished barrier point (y_, mu_): the primal method on the faces it suggests.
   bool cross_over(const ActivationProblem& problem, double p, double log_scale);
+  // The LP criteria; with G a <= g its rows join the LP with slack columns (as phase 1 below).
   void solve_linear(const ActivationProblem& problem, double log_scale);
   void solve_min_max(const ActivationProblem& problem);
+  // [A; G] stacked and scaled (columns by κ, rows equilibrated), h_ = κ upper_.
+  void stack_rows(const ActivationProblem& problem);
   // M = diag(row) A diag(1/κ), b = row τ, h = κ upper: the dual's and primal's scaled units.
   void scale(const ActivationProblem& problem, const Eigen::VectorXd& upper);
   // Checks a power-cost answer (activations set) against multipliers ν of Σ (κ a / β)^p.
@@ -99,6 +102,9 @@ class ActivationSolver {
   bool finish_on_rows(const ActivationProblem& problem, double p, double log_scale, const Eigen::VectorXd& y,
                       const Eigen::VectorXd& mu);
   bool solve_interior_point(const ActivationProblem& problem, double p, double log_scale);
+  // Proven infeasible with the inequalities: infeasible with inequalities_unmet if the torques
+  // alone are within reach, else as report_unsolved.
+  void rows_infeasible(const ActivationProblem& problem);
   // The verified Farkas margin of the request with its inequalities by an LP's phase 1 (0 when
   // the LP finds it feasible or cannot prove otherwise).
   double feasibility_margin(const ActivationProblem& problem);
@@ -107,8 +113,10 @@ class ActivationSolver {
   DualNewton newton_;
   PrimalNewton primal_;
   BarrierMethod barrier_;
-  DenseLp linear_lp_;   // Σ κ a (p = 1)
-  DenseLp min_max_lp_;  // rows: A a = τ, w_i a_i - t + s_i = 0; cols: a, t, s
+  DenseLp linear_lp_;   // Σ κ a (p = 1); rows: A a = τ, G a + r = g; cols: a, r
+  DenseLp min_max_lp_;  // rows: A a = τ, w_i a_i - t + s_i = 0, G a + r = g; cols: a, t, s, r
+  Eigen::MatrixXd linear_e_;
+  Eigen::VectorXd linear_b_, linear_c_, linear_lower_, linear_upper_, linear_duals_;
   Eigen::MatrixXd min_max_e_, scaled_;
   Eigen::VectorXd min_max_b_, min_max_duals_, min_max_c_, min_max_lower_, min_max_upper_;
   Eigen::VectorXd kappa_, row_, b_, h_, y_, torque_units_, mu_, nu_, ray_, residual_;

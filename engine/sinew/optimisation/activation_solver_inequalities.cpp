@@ -21,10 +21,9 @@ namespace {
 constexpr double row_start_binding = 1e-9;
 }  // namespace
 
-void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale) {
-  const Eigen::MatrixXd& A = problem.torque_per_activation;
+void ActivationSolver::stack_rows(const ActivationProblem& problem) {
   const Eigen::Index m = axes_, k = inequalities_;
-  stacked_.topRows(m) = A;
+  stacked_.topRows(m) = problem.torque_per_activation;
   stacked_.bottomRows(k) = problem.inequality_matrix;
   stacked_rhs_.head(m) = problem.torques;
   stacked_rhs_.tail(k) = problem.inequality_bounds;
@@ -45,6 +44,11 @@ void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem,
   stacked_b_ = stacked_row_.cwiseProduct(stacked_rhs_);
   stacked_units_ = stacked_row_.cwiseInverse();
   h_ = kappa_.cwiseProduct(upper_);
+}
+
+void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem, double p, double log_scale) {
+  const Eigen::Index m = axes_, k = inequalities_;
+  stack_rows(problem);
   // Warm from the last solve's multipliers when it had this exponent; a warm start that ends
   // unsolved is retried cold once (a frame loop's previous active set can lead the projected
   // Newton steps astray where a cold start converges: examples/arm_raise at t = 0.6 s).
@@ -106,7 +110,13 @@ void ActivationSolver::solve_with_inequalities(const ActivationProblem& problem,
     solution_.status = SolveStatus::not_converged;
     return;
   }
-  // Proven infeasible with the inequalities. Without them (Σ a², the plain problem's path):
+  rows_infeasible(problem);
+}
+
+void ActivationSolver::rows_infeasible(const ActivationProblem& problem) {
+  const Eigen::MatrixXd& A = problem.torque_per_activation;
+  // Proven infeasible with the inequalities (solution_.check.farkas set). Without them (Σ a²,
+  // the plain problem's path):
   scale(problem, upper_);
   const DualStatus plain = newton_.solve(*matrix_, b_, 2.0, h_, false, mu_, y_);
   solution_.iterations += newton_.iterations();

@@ -9,17 +9,6 @@
 
 namespace sinew {
 
-bool stability_supported(Cost cost, double exponent) {
-  switch (cost) {
-    case Cost::sum_squares:
-    case Cost::force_ratio_squared: return true;
-    case Cost::sum_power:
-    case Cost::stress: return exponent > 1.0;
-    case Cost::min_max: return false;
-  }
-  return false;
-}
-
 bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool torque_series,
                      const GirdleOptionNames& names) {
   if (seven_axes && axes_given)
@@ -52,18 +41,16 @@ ActivationSolver sized_solver(const Model& model, const std::vector<int>& axes, 
 
 StaticOptimisation make_static_optimisation(const Model& model, const Data& data,
                                             const StaticOptimisationSettings& settings) {
-  const bool inequalities = stability_supported(settings.cost, settings.exponent);
-  const bool girdle_asked = settings.girdle && has_girdle_equilibrium(model);
-  const bool stability_asked = settings.stability && model.glenoid.enabled;
-  const bool girdle = girdle_asked && settings.axes.empty() && inequalities;
-  const bool stability = stability_asked && inequalities;
+  // Every criterion takes the rows (the girdle's contact, the glenoid cone).
+  const bool girdle = settings.girdle && has_girdle_equilibrium(model) && settings.axes.empty();
+  const bool stability = settings.stability && model.glenoid.enabled;
   std::optional<GirdleEquilibrium> equilibrium;
   if (girdle) equilibrium = make_girdle_equilibrium(model, data, 0, settings.balance_clavicle_axial);
   std::vector<int> axes = girdle                  ? equilibrium->axes
                           : settings.axes.empty() ? default_constrained_axes(model)
                                                   : settings.axes;
   const int rows = rows_of(girdle, stability, model);
-  StaticOptimisation so{girdle, stability, girdle_asked && !inequalities, stability_asked && !stability, axes,
+  StaticOptimisation so{girdle, stability, axes,
                         std::move(equilibrium), std::nullopt, ActivationProblem{}, sized_solver(model, axes, rows),
                         Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size())),
                         Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size())), ActivationSolution{},
@@ -154,9 +141,6 @@ std::string inequality_cause(const Model& model, StaticOptimisation& so, const A
 }
 
 std::string describe_girdle(const Model& model, const StaticOptimisation& so) {
-  if (so.girdle_refused)
-    return "girdle in equilibrium: not applied (not yet solved with this cost; --cost sum_squares, or "
-           "sum_power/stress with an exponent up to 3): the seed's seven axes";
   if (!so.girdle) return "";
   const GirdleEquilibrium& g = *so.girdle_equilibrium;
   const bool sc_y = std::find(g.axes.begin(), g.axes.end(), model.coordinate_index("SC.y")) != g.axes.end();
@@ -167,9 +151,6 @@ std::string describe_girdle(const Model& model, const StaticOptimisation& so) {
 }
 
 std::string describe_stability(const Model& model, const StaticOptimisation& so) {
-  if (so.stability_refused)
-    return "glenohumeral stability: not applied (not yet solved with this cost; --cost sum_squares, "
-           "or sum_power/stress with an exponent up to 3)";
   if (!so.stability) return "";
   char text[240];
   std::snprintf(text, sizeof text,

@@ -36,11 +36,6 @@ struct StaticOptimisationSettings {
   bool stability = true;                // glenohumeral stability, where the model has a glenoid
 };
 
-// Whether the cost is solved with inequality rows (stability, the girdle's contact): the dual
-// method's costs (sum_squares, force_ratio_squared, and sum_power or stress with
-// 1 < p <= ActivationSolverSettings::dual_exponent_limit).
-bool stability_supported(Cost cost, double exponent);
-
 // How a client names the girdle's options in its messages (the command line: "--seven-axes",
 // "--axes", "--balance-sc-y"; Python: "seven_axes", ...), and where they came from.
 struct GirdleOptionNames {
@@ -60,9 +55,6 @@ struct StaticOptimisation {
   // What is applied: the settings, as far as the model and the criterion allow.
   bool girdle = false;
   bool stability = false;
-  bool girdle_refused = false;     // asked and the model has the contact, but the criterion cannot
-                                   // take it (the seed's axes are solved instead)
-  bool stability_refused = false;  // the same for stability
   std::vector<int> axes;           // the problem's rows (Model::coordinates indices)
   std::optional<GirdleEquilibrium> girdle_equilibrium;
   std::optional<GlenoidStability> glenoid_stability;
