@@ -14,8 +14,9 @@ namespace sinew::studio {
 // constrained axes change.
 struct SolverCache {
   SolverCache(const Model& model, const Data& data, const PostureSolveOptions& o, Criterion c, std::vector<bool> k)
-      : criterion(c), constrained(std::move(k)), solver(model, data, o) {}
+      : criterion(c), stability(o.stability), constrained(std::move(k)), solver(model, data, o) {}
   Criterion criterion;
+  bool stability;
   std::vector<bool> constrained;
   PostureSolver solver;
 };
@@ -43,7 +44,7 @@ SolveStatus from_engine(sinew::SolveStatus s) {
 
 // `sinew pose`'s choice: the whole girdle in equilibrium on the thorax contact with the seed's
 // axes (the default), or exactly the axes the user constrained otherwise; glenohumeral
-// stability wherever the model has a glenoid and the criterion takes inequality rows.
+// stability wherever the model has a glenoid, unless it is switched off.
 PostureSolveOptions solve_options(const Document& doc) {
   const Model& m = doc.model;
   ActivationProblem cost;
@@ -51,6 +52,7 @@ PostureSolveOptions solve_options(const Document& doc) {
   PostureSolveOptions o;
   o.cost = cost.cost;
   o.exponent = cost.exponent;
+  o.stability = doc.settings.stability;
   std::vector<int> axes;
   for (int c = 0; c < int(m.coordinates.size()); ++c)
     if (doc.settings.constrained[c]) axes.push_back(c);
@@ -82,7 +84,8 @@ void solve_activations(Document& doc) {
     s.status = SolveStatus::no_lines;
     return;
   }
-  if (!doc.solver || doc.solver->criterion != doc.settings.criterion || doc.solver->constrained != doc.settings.constrained)
+  if (!doc.solver || doc.solver->criterion != doc.settings.criterion || doc.solver->stability != doc.settings.stability ||
+      doc.solver->constrained != doc.settings.constrained)
     doc.solver = std::make_shared<SolverCache>(m, doc.data, solve_options(doc), doc.settings.criterion, doc.settings.constrained);
   // The loads as `sinew pose` takes them: a hand load (a zero one when only the weights act)
   // or explicit torques about the axes the problem has (constrained axes, the girdle's pivots).

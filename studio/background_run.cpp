@@ -60,7 +60,7 @@ RunRequest make_run_request(const Document& doc, const Motion& motion, int threa
   std::sort(seed.begin(), seed.end());
   // As the studio's own solve (activations.cpp): the girdle in equilibrium with the seed's axes.
   r.settings.girdle = axes == seed;
-  r.settings.stability = true;
+  r.settings.stability = doc.settings.stability;
   r.settings.threads = std::max(threads, 1);
   const int frames = motion.frames();
   r.torques.source = r.hand.source = "the studio's loads";

@@ -34,6 +34,7 @@ struct Loads {
 
 struct Settings {
   Criterion criterion = Criterion::sum_squares;
+  bool stability = true;           // glenohumeral stability where the model has a glenoid (--no-stability: off)
   std::vector<bool> constrained;   // [n_coordinates] axes whose torque the muscles must match
   std::vector<bool> line_visible;  // [n_lines]
   std::vector<bool> obstacle_visible;  // [n_obstacles]

@@ -113,6 +113,12 @@ void Editor::set_criterion(Criterion c) {
   changed();
 }
 
+void Editor::set_stability(bool on) {
+  step(on ? "stability on" : "stability off");
+  doc_.settings.stability = on;
+  changed();
+}
+
 void Editor::set_constrained(int i, bool on) {
   step("constrain " + doc_.model.coordinates.at(i).name);
   doc_.settings.constrained.at(i) = on;

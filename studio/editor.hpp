@@ -29,6 +29,7 @@ class Editor {
   void set_hand_load(bool use, const Vec3& force);
   void clear_loads();
   void set_criterion(Criterion c);
+  void set_stability(bool on);
   void set_constrained(int coordinate, bool constrained);
   void set_pcsa(int muscle, double pcsa);
   void set_max_stress(double max_stress);              // every muscle

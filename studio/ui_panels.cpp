@@ -212,6 +212,10 @@ void settings_section(Editor& editor) {
   }
   bool weights = doc.settings.segment_weights;
   if (ImGui::Checkbox("segment weights", &weights)) editor.set_segment_weights(weights);
+  if (doc.model.glenoid.enabled) {
+    bool stable = doc.settings.stability;
+    if (ImGui::Checkbox("glenohumeral stability", &stable)) editor.set_stability(stable);
+  }
   if (!m.muscles.empty()) {
     float s = float(m.muscles.front().max_stress / 1e3);
     ImGui::SetNextItemWidth(200);

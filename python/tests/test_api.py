@@ -132,7 +132,7 @@ def test_solve_options(model):
     none = model.solve(hand_load=(0, -20, 0), stability=False)
     assert not none.stability
     minmax = model.solve(hand_load=(0, -20, 0), cost="min_max")
-    assert minmax.cost == "min_max" and not minmax.stability  # the CLI applies it to smooth costs only
+    assert minmax.cost == "min_max" and minmax.stability  # every criterion takes the glenoid's rows
     stress = model.solve(hand_load=(0, -20, 0), cost="stress")
     assert stress.exponent == 3.0
     power = model.solve(hand_load=(0, -20, 0), cost="sum_power", exponent=2.5)

@@ -161,12 +161,13 @@ TEST(JointLoads, TheStudioSolvesWhatSinewPoseSolves) {
   EXPECT_GT(coloured, 0);
 }
 
-// Without the stability rows (min–max has no inequality rows, so `sinew pose` drops them) the
-// GH force may leave the cone; the arrow's colour follows the engine's judgement of it, and a
+// Without the stability rows (switched off, as `sinew pose --no-stability`) the min–max answer's
+// GH force leaves the cone; the arrow's colour follows the engine's judgement of it, and a
 // force judged outside is drawn red.
 TEST(JointLoads, TheArrowIsRedOutsideTheCone) {
   Editor e = loaded_editor();
   e.set_criterion(Criterion::min_max);
+  e.set_stability(false);
   e.evaluate();
   const Document& doc = e.document();
   EXPECT_FALSE(doc.solve.stable);
