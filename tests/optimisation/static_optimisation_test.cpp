@@ -60,9 +60,9 @@ TEST(StaticOptimisation, InteriorPointFallbackSolvesWhereTheDualStalls) {
               "without: %d, %d, %d\n",
               with.optimal, with.infeasible, with.not_converged, without.optimal, without.infeasible,
               without.not_converged);
-  // Measured: 188 / 93 / 16 with it, 180 / 93 / 24 without (both with the LP's phase 1 for the
-  // rays the dual does not find). The fallback never loses a request and solves some the dual
-  // leaves; in those that remain IPOPT's answer fails the KKT check (docs/optimisation.md).
+  // Measured: 204 / 93 / 0 with it, 200 / 93 / 4 without (both with the LP's phase 1 for the
+  // rays the dual does not find; docs/optimisation.md). The fallback never loses a request and
+  // solves the ones the dual leaves.
   EXPECT_GT(with.optimal, without.optimal);
   EXPECT_LT(with.not_converged, without.not_converged);
   EXPECT_EQ(with.infeasible, without.infeasible);
