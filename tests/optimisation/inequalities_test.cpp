@@ -4,7 +4,9 @@
 // the inequalities make infeasible.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <random>
 
@@ -85,13 +87,21 @@ Errors errors(const ActivationProblem& problem, double p, const ActivationSoluti
   return e;
 }
 
+// Problems per exponent: 100, or SINEW_INEQUALITY_PROBLEMS (e.g. 3334 for 10 000 in all; IPOPT
+// is compared on the first 20 of each).
+int problems_per_exponent() {
+  const char* v = std::getenv("SINEW_INEQUALITY_PROBLEMS");
+  return v ? std::max(1, std::atoi(v)) : 100;
+}
+
 TEST(Inequalities, KktAndIpoptOverRandomProblems) {
   ActivationSolver solver(axes, muscles, rows);
   int solved = 0, compared = 0, binding = 0, ipopt_failed = 0;
   double worst_kkt = 0.0, worst_difference = 0.0;
+  const int count = problems_per_exponent();
   for (double p : {2.0, 1.5, 3.0}) {
     std::mt19937 rng(static_cast<unsigned>(11 * p));
-    for (int n = 0; n < 100; ++n) {
+    for (int n = 0; n < count; ++n) {
       const Instance x = random_instance(rng, p);
       const ActivationSolution& s = solver.solve(x.problem);
       ASSERT_EQ(s.status, SolveStatus::optimal) << "p " << p << " #" << n << ": " << s.reason;
