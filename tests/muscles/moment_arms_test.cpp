@@ -3,6 +3,7 @@
 // solve, the seed's method where it must agree, paths outside their obstacles, anatomical signs.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 #include <vector>
@@ -68,6 +69,22 @@ double deepest_penetration(const Model& model, const Data& data, int line) {
     }
   }
   return deepest;
+}
+
+// Cylinder contacts of line l on a rim (entry or exit on an end's circle), obstacle frame; to
+// 1e-9 m, as a sub-path's contacts come from its Newton steps (kTangentTolerance).
+int rim_contacts(const Model& model, const LineState& line) {
+  int n = 0;
+  for (const ObstacleWrap& ow : line.obstacles) {
+    const Obstacle& ob = model.obstacles[ow.obstacle];
+    if (ob.shape != ObstacleShape::cylinder || !ow.result.wrapped()) continue;
+    for (const Vec3& p : {ow.result.entry, ow.result.exit})
+      if (std::abs(p.head<2>().norm() - ob.radius) < 1e-9 && std::abs(std::abs(p.z()) - 0.5 * ob.length) < 1e-9) {
+        ++n;
+        break;
+      }
+  }
+  return n;
 }
 
 // Places bodies for data.q as given (AC held), wraps, and returns the lengths.
@@ -159,6 +176,45 @@ TEST(MomentArms, EqualMinusLengthDerivative) {
   }
   EXPECT_GT(postures, kPostures / 2) << "too few postures with a scapula pose";
   EXPECT_GT(checked, 20 * skipped) << "most checks must be on smooth paths";
+}
+
+TEST(MomentArms, EqualMinusLengthDerivativeOverARim) {
+  // Where a line crosses a cylinder's rim (docs/wrapping.md, End rule) the exact moment arm
+  // still comes from the unit-tension forces at the contacts: -dL/dq by central differences.
+  const Model model = load_default_model();
+  Data data = make_data(model), probe = make_data(model);
+  std::mt19937 rng(7);
+  const int nq = static_cast<int>(model.coordinates.size());
+  int checked = 0;
+  for (int k = 0; k < 4 * kPostures; ++k) {
+    if (!random_posture(model, data, rng)) continue;
+    std::vector<int> over_rim;
+    for (int l = 0; l < static_cast<int>(model.lines.size()); ++l)
+      if (line_is_smooth(data.lines[l]) && rim_contacts(model, data.lines[l]) > 0) over_rim.push_back(l);
+    if (over_rim.empty()) continue;
+    for (int c = 0; c < nq; ++c) {
+      probe.q = data.q;
+      probe.lines = data.lines;
+      probe.q[c] = data.q[c] + kStep;
+      const Eigen::VectorXd up = lengths_at(model, probe);
+      const auto up_lines = probe.lines;
+      probe.lines = data.lines;
+      probe.q[c] = data.q[c] - kStep;
+      const Eigen::VectorXd down = lengths_at(model, probe);
+      for (int l : over_rim) {
+        if (!line_is_smooth(up_lines[l]) || !line_is_smooth(probe.lines[l]) || !same_contacts(up_lines[l], probe.lines[l]) ||
+            !same_contacts(data.lines[l], probe.lines[l]) || rim_contacts(model, up_lines[l]) == 0 ||
+            rim_contacts(model, probe.lines[l]) == 0)
+          continue;
+        const double fd = -(up[l] - down[l]) / (2.0 * kStep);
+        ASSERT_NEAR(data.moment_arms(c, l), fd, kRelTolerance * std::max(std::abs(fd), kScaleFloor))
+            << model.lines[l].name << " about " << model.coordinates[c].name << " at posture " << k;
+        ++checked;
+      }
+    }
+  }
+  std::printf("moment arms over a rim: %d line-coordinate pairs checked\n", checked);
+  EXPECT_GT(checked, kPostures / 10);
 }
 
 TEST(MomentArms, MaxTorqueIsForceTimesMomentArm) {
@@ -314,7 +370,10 @@ TEST(MomentArms, TrunkLinesStayOutsideTheThorax) {
       // Serratus: circular cylinders can only approximate the ellipsoid (measured 0.87).
       {{"serratus_anterior_upper", "serratus_anterior_middle", "serratus_anterior_lower"}, 0.85},
       // Pectorals over their thorax obstacles (measured 0.84, 0.89, 0.81; straight 0.34-0.81).
-      {{"pectoralis_minor", "pectoralis_major_upper_clavicular", "pectoralis_major_lower_sternal"}, 0.80},
+      {{"pectoralis_minor", "pectoralis_major_upper_clavicular"}, 0.80},
+      // The sternal line also crosses its cylinder's lower rim, below which the cylinder no
+      // longer stands in for the ribcage (measured 0.76 in this set).
+      {{"pectoralis_major_lower_sternal"}, 0.75},
       // Latissimus over its thorax obstacles (measured 0.86, 0.84, 0.86; straight 0.46-0.65).
       {{"latissimus_dorsi_upper", "latissimus_dorsi_middle", "latissimus_dorsi_lower"}, 0.82},
       // Scapulohumeral lines past the trunk, no thorax obstacle (measured 0.76, 0.83).
@@ -488,22 +547,24 @@ TEST(MomentArms, LengthsHaveNoJumps) {
 }
 
 // Why a path's length left the integral of its moment arm over one step (see LengthsHaveNoJumps).
-enum class JumpCause { endpoint_inside, beyond_ends, contacts_changed, none, count };
+enum class JumpCause { endpoint_inside, beyond_ends, over_rim, contacts_changed, none, count };
 const char* to_string(JumpCause c) {
   switch (c) {
     case JumpCause::endpoint_inside: return "an end point inside an obstacle";
     case JumpCause::beyond_ends: return "a contact past a cylinder's end";
+    case JumpCause::over_rim: return "a path over a cylinder's rim";
     case JumpCause::contacts_changed: return "the touched obstacles changed";
     default: return "none of these";
   }
 }
-JumpCause jump_cause(const LineState& before, const LineState& after) {
+JumpCause jump_cause(const Model& model, const LineState& before, const LineState& after) {
   for (const LineState* s : {&before, &after}) {
     if (s->status == LineStatus::endpoint_inside) return JumpCause::endpoint_inside;
     for (const ObstacleWrap& ow : s->obstacles)
       if (ow.result.status == WrapStatus::endpoint_inside) return JumpCause::endpoint_inside;
   }
   if (before.status == LineStatus::beyond_ends || after.status == LineStatus::beyond_ends) return JumpCause::beyond_ends;
+  if (rim_contacts(model, before) + rim_contacts(model, after) > 0) return JumpCause::over_rim;
   if (!same_contacts(before, after)) return JumpCause::contacts_changed;
   return JumpCause::none;
 }
@@ -523,7 +584,7 @@ TEST(MomentArms, JumpCensusOverTheWholeRange) {
   const Model model = load_default_model();
   Data data = make_data(model);
   std::mt19937 rng(47);
-  long steps = 0;
+  long steps = 0, cylinder_wrapped = 0, cylinder_over_rim = 0, cylinder_past_end = 0, cylinder_beyond_ends = 0;
   std::vector<long> jumps(static_cast<int>(JumpCause::count), 0);
   std::vector<std::vector<int>> by_line(model.lines.size(), std::vector<int>(static_cast<int>(JumpCause::count), 0));
   std::vector<std::string> examples(static_cast<int>(JumpCause::count));
@@ -534,10 +595,22 @@ TEST(MomentArms, JumpCensusOverTheWholeRange) {
     walk_user_coordinates(model, data, kSteps, kStepDeg, [&](const CoordinateStep& st) {
       ++steps;
       for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
+        for (const ObstacleWrap& ow : data.lines[l].obstacles) {
+          if (model.obstacles[ow.obstacle].shape != ObstacleShape::cylinder) continue;
+          if (ow.result.status == WrapStatus::beyond_ends) ++cylinder_beyond_ends;
+          else if (ow.result.wrapped()) ++cylinder_wrapped;
+        }
+        cylinder_over_rim += rim_contacts(model, data.lines[l]);
+        for (const ObstacleWrap& ow : data.lines[l].obstacles) {
+          const Obstacle& ob = model.obstacles[ow.obstacle];
+          if (ob.shape == ObstacleShape::cylinder && ow.result.wrapped() &&
+              std::max(std::abs(ow.result.entry.z()), std::abs(ow.result.exit.z())) > 0.5 * ob.length + 1e-9)
+            ++cylinder_past_end;
+        }
         const double predicted = -0.5 * (st.r0[l] + st.r1[l]) * st.dq;
         const double off = st.l1[l] - st.l0[l] - predicted;
         if (std::abs(off) < kJump) continue;
-        const JumpCause cause = jump_cause(st.before[l], data.lines[l]);
+        const JumpCause cause = jump_cause(model, st.before[l], data.lines[l]);
         ++jumps[static_cast<int>(cause)];
         ++by_line[l][static_cast<int>(cause)];
         if (examples[static_cast<int>(cause)].empty()) {
@@ -552,6 +625,8 @@ TEST(MomentArms, JumpCensusOverTheWholeRange) {
     });
   }
   std::printf("jump census: %ld coordinate steps x %zu lines at %d postures\n", steps, model.lines.size(), sampled);
+  std::printf("cylinder contacts: %ld wrapped, %ld of them over a rim, %ld with the helix continued past an end; %ld beyond_ends\n",
+              cylinder_wrapped, cylinder_over_rim, cylinder_past_end, cylinder_beyond_ends);
   for (int j = 0; j < static_cast<int>(JumpCause::count); ++j)
     std::printf("  %-36s %6ld  e.g. %s\n", to_string(static_cast<JumpCause>(j)), jumps[j], examples[j].c_str());
   for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
@@ -565,15 +640,18 @@ TEST(MomentArms, JumpCensusOverTheWholeRange) {
   // A walk stops where the humerothoracic limits end it both ways (measured: 98.4 % of the full
   // 8 x 20 steps per posture are taken).
   EXPECT_GE(steps, 9 * kCensusPostures * 8L * kSteps / 10);
-  // Within the limits the humerus is clear of the trunk, and the only jumps left are a finite
-  // cylinder's ends (docs/wrapping.md, End rule). Measured at 700 postures: 35 cylinder-end jumps
-  // (41 over the GH box alone, with 165 more with the humerus in the trunk); the bound is twice
-  // the box's rate.
+  // Within the limits the humerus is clear of the trunk, and the only jumps left are at a finite
+  // cylinder's ends (docs/wrapping.md, End rule). Measured at 700 postures: none past an end
+  // (35 while a contact past an end was left straight), 4 with a path over a rim before or after
+  // (pectoralis major sternal: between two stationary paths over its obstacle's lower rim).
+  // The bounds are twice that rate.
   const double line_steps = static_cast<double>(steps) * model.lines.size();
+  const double rate = line_steps / (110249.0 * 35);
   EXPECT_EQ(jumps[static_cast<int>(JumpCause::endpoint_inside)], 0);
   EXPECT_EQ(jumps[static_cast<int>(JumpCause::contacts_changed)], 0);
   EXPECT_EQ(jumps[static_cast<int>(JumpCause::none)], 0);
-  EXPECT_LE(jumps[static_cast<int>(JumpCause::beyond_ends)], 2.0 * 41 / (112000.0 * 35) * line_steps + 2);
+  EXPECT_LE(jumps[static_cast<int>(JumpCause::beyond_ends)], 2);
+  EXPECT_LE(jumps[static_cast<int>(JumpCause::over_rim)], 2.0 * 4 * rate + 2);
 }
 
 TEST(MomentArms, ForearmMomentArmsAreContinuous) {

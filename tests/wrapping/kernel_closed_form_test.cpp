@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "sinew/wrapping/wrap_kernels.hpp"
+#include "test_support.hpp"
 
 namespace sinew {
 namespace {
@@ -213,14 +214,117 @@ TEST(WrapCylinder, EndRule) {
   // Wrong side well above the end: the helix would lie beyond the end: straight.
   EXPECT_EQ(wrap_cylinder(Vec3(-3, -3, 2), Vec3(-3, 3, 2), r, len, Vec3(1, 0, 0)).status,
             WrapStatus::straight);
-  // Steep segment that enters the cylinder near the top while its helix contact would lie
-  // entirely above the end: left straight, flagged.
-  const WrapResult b = wrap_cylinder(Vec3(1.05, 0.0, 0.5), Vec3(-3, 0.3, 12), r, len, Vec3::Zero());
-  EXPECT_EQ(b.status, WrapStatus::beyond_ends);
-  // An end above the top cap, within the radius: no tangent; straight (flagged if it cuts in).
-  EXPECT_FALSE(wrap_cylinder(Vec3(0, 0, 3), Vec3(3, 0, 0), r, len, Vec3::Zero()).wrapped());
+  // An end above the top cap, within the radius, the segment clear of the cylinder: straight.
+  EXPECT_EQ(wrap_cylinder(Vec3(0, 0, 3), Vec3(3, 0, 0), r, len, Vec3::Zero()).status, WrapStatus::straight);
   EXPECT_EQ(wrap_cylinder(Vec3(0.2, 0, 0.5), Vec3(3, 0, 0), r, len, Vec3::Zero()).status,
             WrapStatus::endpoint_inside);
+  // Above one cap and below the other, through the whole length: over both ends, not modelled.
+  EXPECT_EQ(wrap_cylinder(Vec3(0.1, 0, 3), Vec3(-0.1, 0.1, -3), r, len, Vec3::Zero()).status,
+            WrapStatus::beyond_ends);
+}
+
+// Rotation by `angle` about the unit axis `u` through the point `at`.
+Vec3 rotated_about(const Vec3& p, const Vec3& at, const Vec3& u, double angle) {
+  return at + Eigen::AngleAxisd(angle, u).toRotationMatrix() * (p - at);
+}
+
+TEST(WrapCylinderRim, KinkOverTheEdgeUnfoldsToAStraightLine) {
+  // A shortest path crossing an edge unfolds to a straight line (rotating one side about the
+  // edge's tangent line into the other's plane). Built backwards: the straight line from O
+  // through the rim point P, its part beyond P turned down about P's tangent by ψ, gives I;
+  // the path must then be O → P → I with length |OP| + |PI'| and nothing on the mantle.
+  const double r = 1.0, len = 2.0;
+  for (double az : {0.0, 0.7, -2.0}) {
+    for (double psi : {0.3, 0.6, 1.0}) {
+      const Mat3 turn = rotation_z(az);
+      const Vec3 p = turn * Vec3(r, 0, 1), t = turn * Vec3(0, 1, 0);
+      const Vec3 a = turn * Vec3(0.8, 0.4, -0.3).normalized();  // descending onto the rim
+      const Vec3 o = p - 1.5 * a, i = rotated_about(p + 2.0 * a, p, t, psi);
+      ASSERT_GT(o.z(), 1.0);  // above the cap (within the radius: no tangent from O)
+      const WrapResult w = wrap_cylinder(o, i, r, len, Vec3::Zero());
+      ASSERT_EQ(w.status, WrapStatus::wrapped) << az << " " << psi;
+      EXPECT_NEAR((w.entry - p).norm(), 0.0, 1e-10);
+      EXPECT_NEAR((w.exit - p).norm(), 0.0, 1e-10);
+      EXPECT_NEAR(w.surface_length, 0.0, 1e-10);
+      EXPECT_NEAR(w.length, 3.5, 1e-12);
+    }
+  }
+}
+
+TEST(WrapCylinderRim, FromAboveTheCapsCentre) {
+  // O on the axis above the cap: every rim point is equally far from it, so P is the rim point
+  // nearest I, on I's azimuth, and the path is a kink in the plane of the axis and I.
+  const double r = 0.5, len = 1.0, height = 0.4;
+  for (double az : {0.0, 1.0, -2.5}) {
+    const Vec3 o(0, 0, 0.5 + height), i = rotation_z(az) * Vec3(0.9, 0, -0.2);
+    const WrapResult w = wrap_cylinder(o, i, r, len, Vec3::Zero());
+    ASSERT_EQ(w.status, WrapStatus::wrapped);
+    const Vec3 p = rotation_z(az) * Vec3(r, 0, 0.5);
+    EXPECT_NEAR((w.entry - p).norm(), 0.0, 1e-10);
+    EXPECT_NEAR((w.exit - p).norm(), 0.0, 1e-10);
+    EXPECT_NEAR(w.length, std::hypot(r, height) + std::hypot(0.4, 0.7), 1e-12);
+  }
+}
+
+TEST(WrapCylinderRim, OverTheRimThenDownTheMantle) {
+  // Built backwards: from the rim point P = (r, 0, 1) the path descends the mantle turning +z
+  // by φ at pitch angle γ (a helix, straight when unrolled: drop rφ·tanγ), leaves along the
+  // helix's tangent for L to I; it arrives at P from O along a with a·t = b·t (the edge
+  // condition, t = ŷ the rim's tangent, b the helix's direction at P) and pressing on the edge
+  // (a − b has non-negative components along the cap's and the mantle's normals, ẑ and x̂).
+  const double r = 1.0, len = 2.0, gamma = 0.5, phi = 0.8, L = 0.8, D = 0.7;
+  const Vec3 p(r, 0, 1), b(0, std::cos(gamma), -std::sin(gamma));
+  const Vec3 exit(r * std::cos(phi), r * std::sin(phi), 1 - r * phi * std::tan(gamma));
+  const Vec3 i = exit + L * Vec3(-std::sin(phi) * std::cos(gamma), std::cos(phi) * std::cos(gamma), -std::sin(gamma));
+  // k: a's share of the normal plane going outwards. O is above the cap and sees P only across
+  // it (P lies outside the arc O sees in the cross-section), so the contact cannot slide down
+  // the mantle; O is close to the rim (D), so reaching I's side of the rim across the cap would
+  // cost more than the helix (checked below against every rim point).
+  for (double k : {0.1, 0.3, 0.5, 0.8}) {
+    const double n = std::sin(gamma);   // |a − (a·t)t| = |b − (b·t)t|
+    const Vec3 a(n * k, std::cos(gamma), -n * std::sqrt(1 - k * k));
+    const Vec3 o = p - D * a;
+    ASSERT_GT(a.x() - b.x(), 0.0);
+    ASSERT_GE(a.z() - b.z(), 0.0);
+    const WrapResult w = wrap_cylinder(o, i, r, len, Vec3::Zero());
+    ASSERT_EQ(w.status, WrapStatus::wrapped) << k;
+    EXPECT_NEAR((w.entry - p).norm(), 0.0, 1e-10) << k;
+    EXPECT_NEAR((w.exit - exit).norm(), 0.0, 1e-10) << k;
+    EXPECT_NEAR(w.arc_angle, phi, 1e-10);
+    EXPECT_NEAR(w.surface_length, r * phi / std::cos(gamma), 1e-10);
+    EXPECT_NEAR(w.length, D + r * phi / std::cos(gamma) + L, 1e-12);
+    EXPECT_DOUBLE_EQ(w.axis.z(), 1.0);
+    EXPECT_LE(w.length, test::sampled_over_rim(o, i, r, 0.5 * len, 1.0, 1.0, 20000) + 1e-12);
+    // Mirrored through z = 0 and travelled backwards: the same path over the bottom rim.
+    const Vec3 flip(1, 1, -1);
+    const WrapResult m = wrap_cylinder(i.cwiseProduct(flip), o.cwiseProduct(flip), r, len, Vec3::Zero());
+    ASSERT_EQ(m.status, WrapStatus::wrapped);
+    EXPECT_NEAR((m.exit - p.cwiseProduct(flip)).norm(), 0.0, 1e-10);
+    EXPECT_NEAR(m.length, w.length, 1e-12);
+  }
+}
+
+TEST(WrapCylinderRim, LengthIsContinuousWhereTheContactReachesTheRim) {
+  // O rises past the height where its mantle contact reaches the top rim: mantle-only below,
+  // over the rim above; the length follows without a jump.
+  const double r = 1.0, len = 2.0;
+  const Vec3 i(-1.5, 1.5, -0.2);
+  double previous = 0.0;
+  bool saw_mantle = false, saw_rim = false;
+  for (int k = 0; k <= 800; ++k) {
+    const Vec3 o(2.0, -0.3, 0.8 + 0.002 * k);
+    const WrapResult w = wrap_cylinder(o, i, r, len, Vec3::Zero());
+    ASSERT_TRUE(w.wrapped()) << k;
+    const bool rim = std::abs(w.entry.z() - 1.0) < 1e-12 && std::abs(w.entry.head<2>().norm() - r) < 1e-12;
+    (rim ? saw_rim : saw_mantle) = true;
+    if (k > 0) {
+      // A shortest path's length is 1-Lipschitz in its end point.
+      EXPECT_LE(std::abs(w.length - previous), 0.002 + 1e-12) << k;
+    }
+    previous = w.length;
+  }
+  EXPECT_TRUE(saw_mantle);
+  EXPECT_TRUE(saw_rim);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "sinew/wrapping/wrap_kernels.hpp"
 #include "test_support.hpp"
@@ -20,6 +22,7 @@ constexpr double kGradientTolerance = 1e-6;
 
 struct Case {
   bool cylinder = false;
+  double min_len = 1.0, max_len = 6.0;  // cylinder lengths drawn (short ones: more end contacts)
   double r = 1.0, len = 0.0;
   Vec3 side = Vec3::Zero();
   WrapResult eval(const Vec3& o, const Vec3& i) const {
@@ -30,6 +33,11 @@ struct Case {
   }
   double clearance(const Vec3& a, const Vec3& b) const {  // >= r when a–b stays outside
     return cylinder ? test::segment_axis_distance_within(a, b, 0.5 * len) : test::segment_distance_to_origin(a, b);
+  }
+  // +1 / −1 for a point on the top / bottom rim, else 0.
+  double on_rim(const Vec3& p) const {
+    if (!cylinder || std::abs(std::hypot(p.x(), p.y()) - r) > 1e-12) return 0.0;
+    return std::abs(std::abs(p.z()) - 0.5 * len) <= 1e-12 ? (p.z() > 0 ? 1.0 : -1.0) : 0.0;
   }
   // Length of O → p → surface geodesic → q → I for surface points p, q (the path's shape with
   // moved contacts); for the cylinder the geodesic turns `turned` in the result's sense.
@@ -49,12 +57,23 @@ bool allowed_jump(const WrapResult& a, const WrapResult& b) {
   return false;
 }
 
-void run_properties(Case c, Rng& rng, int cases) {
+std::string describe(const Case& c, const Vec3& o, const Vec3& i) {
+  char text[300];
+  std::snprintf(text, sizeof text, ": O (%.17g, %.17g, %.17g) I (%.17g, %.17g, %.17g) r %.17g len %.17g side (%.17g, %.17g)",
+                o.x(), o.y(), o.z(), i.x(), i.y(), i.z(), c.r, c.len, c.side.x(), c.side.y());
+  return text;
+}
+
+struct Counts {
+  int wrapped = 0, over_rim = 0, kink_only = 0, past_end = 0, beyond_ends = 0;
+};
+
+void run_properties(Case c, Rng& rng, int cases, Counts& counts) {
   int wrapped = 0, gradient_checked = 0, skipped_jumps = 0;
   for (int n = 0; n < cases; ++n) {
     c.r = rng.uniform(0.3, 1.5);
     if (c.cylinder) {
-      c.len = rng.uniform(1.0, 6.0);
+      c.len = rng.uniform(c.min_len, c.max_len);
       const double a = rng.uniform(-3.2, 3.2);
       c.side = rng.uniform(0, 1) < 0.5 ? Vec3::Zero() : Vec3(std::cos(a), std::sin(a), 0);
     }
@@ -70,8 +89,12 @@ void run_properties(Case c, Rng& rng, int cases) {
       ASSERT_GE(c.clearance(o, i), c.r - kPenetration) << n;
       ASSERT_DOUBLE_EQ(w.length, (i - o).norm());
     }
+    if (w.status == WrapStatus::beyond_ends) ++counts.beyond_ends;
     if (w.wrapped()) {
       ++wrapped;
+      if (c.on_rim(w.entry) != 0.0 || c.on_rim(w.exit) != 0.0) ++counts.over_rim;
+      if (c.cylinder && std::max(std::abs(w.entry.z()), std::abs(w.exit.z())) > 0.5 * c.len + 1e-12) ++counts.past_end;
+      if (c.on_rim(w.entry) != 0.0 && w.entry == w.exit) ++counts.kink_only;
       ASSERT_GE(c.clearance(o, w.entry), c.r - kPenetration) << n;
       ASSERT_GE(c.clearance(w.exit, i), c.r - kPenetration) << n;
       // Independent length: free segments plus the surface geodesic between the contacts.
@@ -83,8 +106,11 @@ void run_properties(Case c, Rng& rng, int cases) {
           Vec3 p = w.entry, q = w.exit;
           double turned = w.arc_angle;
           if (c.cylinder) {
-            const double da = rng.uniform(-eps, eps), dz = rng.uniform(-eps, eps);
+            const double da = rng.uniform(-eps, eps);
             Vec3& moved = (k % 2 == 0) ? p : q;
+            // A contact on a rim moves along it or off the end, never into the body.
+            const double rim = c.on_rim(moved);
+            const double dz = rim != 0.0 ? rim * rng.uniform(0.0, eps) : rng.uniform(-eps, eps);
             moved = rotation_z(da) * moved + Vec3(0, 0, dz);
             turned += ((k % 2 == 0) ? -da : da) * w.axis.z();
           } else {
@@ -101,7 +127,7 @@ void run_properties(Case c, Rng& rng, int cases) {
     const WrapResult wo = c.eval(o + d, i), wi = c.eval(o, i + d);
     for (const WrapResult* m : {&wo, &wi}) {
       if (std::abs(m->length - w.length) > kStep * (1 + 1e-6) + 1e-13) {
-        ASSERT_TRUE(c.cylinder && allowed_jump(w, *m)) << n << " " << w.length << " " << m->length;
+        ASSERT_TRUE(c.cylinder && allowed_jump(w, *m)) << n << " " << w.length << " " << m->length << describe(c, o, i);
         ++skipped_jumps;
       }
     }
@@ -120,23 +146,44 @@ void run_properties(Case c, Rng& rng, int cases) {
     }
     if (same) {
       ++gradient_checked;
-      ASSERT_LT((g_o + f_o).norm(), kGradientTolerance) << n;
-      ASSERT_LT((g_i + f_i).norm(), kGradientTolerance) << n;
+      ASSERT_LT((g_o + f_o).norm(), kGradientTolerance) << n << describe(c, o, i);
+      ASSERT_LT((g_i + f_i).norm(), kGradientTolerance) << n << describe(c, o, i);
     }
   }
   EXPECT_GT(wrapped, cases / 10);            // the random set exercises wrapping
   EXPECT_GT(gradient_checked, cases * 9 / 10);
   EXPECT_LT(skipped_jumps, cases / 100);     // jumps are the rare documented ones
+  counts.wrapped = wrapped;
+}
+
+void print_counts(const char* what, const Counts& n, int cases) {
+  std::printf("%s, %d configurations: %d wrapped, %d of them over a rim (%d a kink at the rim only), %d with the "
+              "helix continued past an end; %d beyond_ends\n",
+              what, cases, n.wrapped, n.over_rim, n.kink_only, n.past_end, n.beyond_ends);
 }
 
 TEST(WrapSphereProperties, RandomConfigurations) {
   Rng rng;
-  run_properties(Case{false}, rng, test::kRandomCases);
+  Counts n;
+  run_properties(Case{false}, rng, test::kRandomCases, n);
 }
 
 TEST(WrapCylinderProperties, RandomConfigurations) {
   Rng rng;
-  run_properties(Case{true}, rng, test::kRandomCases);
+  Counts n;
+  run_properties(Case{true}, rng, test::kRandomCases, n);
+  print_counts("cylinders of length 1-6", n, test::kRandomCases);
+  EXPECT_GT(n.over_rim, test::kRandomCases / 100);  // the rims are exercised
+  EXPECT_LT(n.beyond_ends, test::kRandomCases / 200);
+}
+
+TEST(WrapCylinderProperties, ShortCylinders) {
+  // Lengths 0.2-1.5 in a box of ±3: most contacts reach an end.
+  Rng rng;
+  Counts n;
+  run_properties(Case{true, 0.2, 1.5}, rng, test::kRandomCases, n);
+  print_counts("cylinders of length 0.2-1.5", n, test::kRandomCases);
+  EXPECT_GT(n.over_rim, n.wrapped / 4);
 }
 
 TEST(WrapProperties, EndpointsInsideNeverProduceNaN) {

@@ -55,6 +55,42 @@ inline double segment_axis_distance_within(const Vec3& a, const Vec3& b, double 
   return std::hypot(a.x() + t * d.x(), a.y() + t * d.y());
 }
 
+// Shortest O → P → I with P on the rim of radius r at height e·half, P sampled at `samples`
+// azimuths; the path turns about z in `sense` by the angle from O's azimuth to I's taken that
+// way, [0, 2π). Each side is straight where its end is beyond the rim's plane or sees P across
+// the circle's outside, else the tangent from the end and a helix to P, straight when unrolled
+// (only if the tangent point lies within the length: the path over one rim).
+// Built from points and vectors, independently of the kernel's angle formulas.
+inline double sampled_over_rim(const Vec3& o, const Vec3& i, double r, double half, double e, double sense, int samples) {
+  constexpr double kTurn = 6.283185307179586;
+  auto wrapped_angle = [&](double a) { return a - kTurn * std::floor(a / kTurn); };
+  const double az_o = std::atan2(o.y(), o.x());
+  const double turn = wrapped_angle(sense * (std::atan2(i.y(), i.x()) - az_o));
+  // Angle from the end's azimuth to its tangent point, in the sense it meets the circle.
+  auto beta = [&](const Vec3& x) { return std::acos(r / std::hypot(x.x(), x.y())); };
+  // One side: from end x to P, having turned `angle` (>= 0 past the end's own azimuth).
+  auto side = [&](const Vec3& x, const Vec3& p, double angle) {
+    const Eigen::Vector2d xy(x.x(), x.y()), pxy(p.x(), p.y());
+    if (e * x.z() >= half || (pxy - xy).dot(pxy) <= 0.0) return (p - x).norm();
+    const double b = beta(x), tangent = std::sqrt(xy.squaredNorm() - r * r);
+    // A helix from a tangent point beyond the other end would need that end's rim too.
+    if (std::abs(x.z() + (p.z() - x.z()) * tangent / (tangent + r * (angle - b))) > half) return double(INFINITY);
+    return std::hypot(tangent + r * (angle - b), p.z() - x.z());
+  };
+  double best = INFINITY;
+  for (int k = 0; k < samples; ++k) {
+    const double u = -kTurn / 2 + 2 * kTurn * k / samples;  // angle turned from O's azimuth
+    const bool o_near = e * o.z() < half, i_near = e * i.z() < half;
+    if (o_near && (u < -beta(o) || u >= kTurn - beta(o))) continue;
+    if (i_near && (turn - u < -beta(i) || turn - u >= kTurn - beta(i))) continue;
+    if (!o_near && !i_near) continue;
+    const double az = az_o + sense * u;
+    const Vec3 p(r * std::cos(az), r * std::sin(az), e * half);
+    best = std::min(best, side(o, p, u) + side(i, p, turn - u));
+  }
+  return best;
+}
+
 inline Vec3 unit_or_zero(const Vec3& v) {
   const double n = v.norm();
   return n > 0.0 ? Vec3(v / n) : Vec3::Zero();

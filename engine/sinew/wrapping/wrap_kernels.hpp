@@ -15,8 +15,9 @@ enum class WrapStatus {
   straight,         // no contact: the straight segment does not enter the obstacle
   wrapped,          // tangent-geodesic-tangent path
   degenerate,       // wrapped, but the wrapping plane / sense was not unique: a fixed rule chose it
-  beyond_ends,      // cylinder: the wrap would touch only beyond the ends; left straight, and
-                    // the straight segment may cut the end region
+  beyond_ends,      // cylinder: the segment cuts the cylinder but neither the mantle-only wrap
+                    // nor a path over one rim applies (docs/wrapping.md, End rule); left
+                    // straight, cutting the end region
   endpoint_inside,  // origin or insertion inside the obstacle: no tangent exists; left straight
   not_converged,    // ellipsoid, torus: no valid geodesic path was found (the solve failed, or
                     // a torus's tangent segment would cut another part of the tube, which needs
@@ -56,9 +57,11 @@ inline constexpr double kCollinearTolerance = 1e-12;
 // Sphere of `radius` at the origin (seed eqs. 5.1–5.8, arc angle by atan2).
 WrapResult wrap_sphere(const Vec3& origin, const Vec3& insertion, double radius);
 
-// Cylinder of `radius` and `length` along z, centred at the origin (seed eqs. 5.9–5.20).
-// `side`: unit vector in the x-y plane, the side of the axis the line must pass on, or zero
-// for no preference. The exact rules are in docs/wrapping.md.
+// Cylinder of `radius` and `length` along z, centred at the origin (seed eqs. 5.9–5.20), a
+// solid with flat ends: where the mantle contact would run past an end, or an end point lies
+// beyond a cap within the radius, the path crosses that end's rim (a kink over the edge, with
+// the helix on one side of it). `side`: unit vector in the x-y plane, the side of the axis the
+// line must pass on, or zero for no preference. The exact rules are in docs/wrapping.md.
 WrapResult wrap_cylinder(const Vec3& origin, const Vec3& insertion, double radius, double length,
                          const Vec3& side);
 
