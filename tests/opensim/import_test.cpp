@@ -256,6 +256,9 @@ TEST(OsimImport, RandomPosturesEvaluateAndCoupledMomentArmsAreTotalDerivatives) 
         const Eigen::VectorXd plus = lengths_at(model, data, q, static_cast<int>(u), h);
         const Eigen::VectorXd minus = lengths_at(model, data, q, static_cast<int>(u), -h);
         for (std::size_t l = 0; l < model.lines.size(); ++l) {
+          // A line left not_converged (counted above; here at the last probe) has no exact moment
+          // arm to compare.
+          if (data.lines[l].status == LineStatus::not_converged) continue;
           const double fd = -(plus[l] - minus[l]) / (2 * h);
           // Away from the ends of a coordinate's range, a conditional point's switch or a contact
           // change, where the one-sided lengths differ in kind.

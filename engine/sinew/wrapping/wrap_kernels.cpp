@@ -144,8 +144,8 @@ RimEnd rim_end(const RimPath& q, bool o_side, double u) {
 
 // Is the pull a − b of a string arriving along a and leaving along b at the rim point p in
 // the edge's normal cone (spanned by the cap's and the mantle's normals),
-// i.e. does the string press on the edge? Returns 0 if so, 1 if it pulls off the cap side
-// (it would rather lie on the mantle), 2 if it pulls off the mantle side (onto the cap).
+// i.e. does the string press on the edge? Returns 0 if so, 1 if the cap would have to pull
+// the string towards the body (negative along the cap's normal), 2 if the mantle would.
 int rim_pull(const Vec3& a, const Vec3& b, double e, const Vec3& p) {
   const Vec3 pull = a - b;
   if (pull.x() * p.x() + pull.y() * p.y() < -kRimPressTolerance * p.head<2>().norm()) return 2;
