@@ -347,7 +347,7 @@ WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, 
     // side rule does not reach past the ends.
     if (!enters && (std::min(zo, zi) >= half || std::max(zo, zi) <= -half)) return straight_wrap(o, i, WrapStatus::straight);
     // The mantle-only wrap; with a contact partly past an end it is kept only if no path over
-    // the rim is found (as a helix continued past the end: length continuous, see End rule).
+    // the rim is found (its helix continued past the end, as before; docs/wrapping.md, End rule).
     partly_past = (past_top || past_bottom) && !(std::min(zo, zi) >= half || std::max(zo, zi) <= -half);
     found = !past_top && !past_bottom;
     if (found || partly_past) {
