@@ -273,11 +273,15 @@ WrapResult wrap_sphere(const Vec3& o, const Vec3& i, double r) {
   if (no <= r || ni <= r) return straight_wrap(o, i, WrapStatus::endpoint_inside);
   const Vec3 c = o.cross(i);
   const double s = c.norm();
-  const double theta = std::atan2(s, o.dot(i));  // angle O–centre–I (atan2, not seed 5.8's asin)
   const double lo = std::sqrt(no * no - r * r);  // seed eq. 5.1
   const double li = std::sqrt(ni * ni - r * r);  // seed eq. 5.2
-  // Angle at the centre between O and its tangent point: cos = r/|O| (complement of 5.3/5.4).
-  const double phi = theta - std::atan2(lo, r) - std::atan2(li, r);
+  // φ = θ − β_o − β_i: θ the angle O–centre–I (atan2, not seed 5.8's asin), β the angle at the
+  // centre between O (I) and its tangent point, cos β = r/|O| (complement of 5.3/5.4). One atan2
+  // of e^{iθ}·e^{−iβ_o}·e^{−iβ_i}, from (O·I + i|O×I|)(r − i·lo)(r − i·li) unnormalised, instead
+  // of three: θ ∈ [0, π] and β ∈ (0, π/2) keep φ inside atan2's range (−π, π].
+  const double d = o.dot(i);
+  const double a = d * r + s * lo, b = s * r - d * lo;  // (d + i s)(r − i lo)
+  const double phi = std::atan2(b * r - a * li, a * r + b * li);
   // phi > 0 exactly when the segment O–I meets the sphere: the tangents from O and I
   // bound what each can see of it.
   if (phi <= 0.0) return straight_wrap(o, i, WrapStatus::straight);
