@@ -337,11 +337,16 @@ WrapResult wrap_cylinder(const Vec3& o, const Vec3& i, double r, double length, 
   double lo = 0.0, phi = 0.0, s_len = 0.0;
   const double h = i.z() - o.z();
   if (ro > r && ri > r) {  // the mantle-only wrap (an end within the radius has no tangent)
-    double theta = sense * std::atan2(cross, dot);  // angle turned from O to I in `sense`
-    if (theta < 0.0) theta += 2.0 * std::numbers::pi;
     lo = std::sqrt(ro * ro - r * r);  // seed eq. 5.9
     const double li = std::sqrt(ri * ri - r * r);  // seed eq. 5.10
-    phi = std::max(0.0, theta - std::atan2(lo, r) - std::atan2(li, r));
+    // φ = θ − β_o − β_i, θ ∈ [0, 2π) the angle turned from O to I in `sense`, β as for the
+    // sphere: one atan2 of (dot + i·sense·cross)(r − i·lo)(r − i·li), as there. That gives φ
+    // modulo 2π; φ > θ − π, so where θ > π (sense·cross < 0) φ is positive.
+    const double sc = sense * cross;
+    const double a = dot * r + sc * lo, b = sc * r - dot * lo;
+    phi = std::atan2(b * r - a * li, a * r + b * li);
+    if (sc < 0.0 && phi <= 0.0) phi += 2.0 * std::numbers::pi;
+    phi = std::max(0.0, phi);
     s_len = lo + r * phi + li;  // unrolled horizontal length
     const double zo = o.z() + h * lo / s_len;              // seed eqs. 5.17, 5.18, 5.20
     const double zi = o.z() + h * (lo + r * phi) / s_len;  // seed eqs. 5.18, 5.19
