@@ -88,121 +88,135 @@ unsigned touched_set(std::span<const WrapResult> res, int* a, int& p) {
   return mask;
 }
 
-// x_j = (exit of a_j, entry of a_{j+1}), world.
-void gather(std::span<const PlacedObstacle> obs, std::span<const WrapResult> res, const int* a, int p, Vector& x) {
-  x.resize(6 * (p - 1));
-  for (int j = 0; j + 1 < p; ++j) {
-    x.segment<3>(6 * j) = obs[a[j]].world_T_obstacle * res[a[j]].exit;
-    x.segment<3>(6 * j + 3) = obs[a[j + 1]].world_T_obstacle * res[a[j + 1]].entry;
+// y_j = entry of a_{j+1}, world, j = 0 .. p−2: what a forward sweep carries from one pass to
+// the next (each exit is recomputed in the sweep before the next kernel reads it).
+void gather_entries(std::span<const PlacedObstacle> obs, std::span<const WrapResult> res, const int* a, int p,
+                    Vector& y) {
+  y.resize(3 * (p - 1));
+  for (int j = 1; j < p; ++j) y.segment<3>(3 * (j - 1)) = obs[a[j]].world_T_obstacle * res[a[j]].entry;
+}
+
+void scatter_entries(std::span<const PlacedObstacle> obs, std::span<WrapResult> res, const int* a, int p,
+                     const Vector& y) {
+  for (int j = 1; j < p; ++j) {
+    const Transform& t = obs[a[j]].world_T_obstacle;
+    res[a[j]].entry = t.rotation.transpose() * (Vec3(y.segment<3>(3 * (j - 1))) - t.translation);
   }
 }
 
-void scatter(std::span<const PlacedObstacle> obs, std::span<WrapResult> res, const int* a, int p, const Vector& x) {
-  for (int j = 0; j + 1 < p; ++j) {
-    const Transform& ta = obs[a[j]].world_T_obstacle;
-    const Transform& tb = obs[a[j + 1]].world_T_obstacle;
-    res[a[j]].exit = ta.rotation.transpose() * (Vec3(x.segment<3>(6 * j)) - ta.translation);
-    res[a[j + 1]].entry = tb.rotation.transpose() * (Vec3(x.segment<3>(6 * j + 3)) - tb.translation);
-  }
-}
-
-// Jacobian of G(x) − x at x by finite differences of the kernels, G(x) = gathered `base`.
-// Returns false if a kernel's touch state flips inside the difference step.
+// Jacobian of S(y) − y at y, S the forward sweep over the touched obstacles, by finite
+// differences: entry j+1 is read only by kernel a_j, so a column of block j re-runs the sweep
+// from a_j on, from the exit of a_{j−1} that `base` (the sweep at y) holds. False if a kernel's
+// touch state flips inside the difference step.
 bool difference_jacobian(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
-                         std::span<const WrapResult> base, const int* a, int p, const Vector& x, Matrix& jac) {
-  const int nu = 6 * (p - 1);
+                         std::span<const WrapResult> base, const int* a, int p, const Vector& y, Matrix& jac) {
+  const int nu = 3 * (p - 1);
   jac = -Matrix::Identity(nu, nu);
-  for (int j = 0; j < p; ++j) {
-    const PlacedObstacle& ob = obs[a[j]];
-    const Vec3 prev = j > 0 ? Vec3(x.segment<3>(6 * (j - 1))) : start;
-    const Vec3 next = j + 1 < p ? Vec3(x.segment<3>(6 * j + 3)) : end;
-    const Vec3 entry = ob.world_T_obstacle * base[a[j]].entry, exit = ob.world_T_obstacle * base[a[j]].exit;
-    const double h = kJacobianStep * obstacle_scale(ob);
-    for (int side = 0; side < 2; ++side) {  // 0: vary prev, 1: vary next
-      if ((side == 0 && j == 0) || (side == 1 && j + 1 == p)) continue;
-      const int col = side == 0 ? 6 * (j - 1) : 6 * j + 3;
-      for (int c = 0; c < 3; ++c) {
-        const Vec3 d = Vec3::Unit(c) * h;
-        const WrapResult* warm = &base[a[j]];
-        const WrapResult w = side == 0 ? wrap_placed(ob, prev + d, next, warm) : wrap_placed(ob, prev, next + d, warm);
+  for (int j = 0; j + 1 < p; ++j) {
+    const Vec3 before = j > 0 ? Vec3(obs[a[j - 1]].world_T_obstacle * base[a[j - 1]].exit) : start;
+    const double h = kJacobianStep * obstacle_scale(obs[a[j]]);
+    for (int c = 0; c < 3; ++c) {
+      Vec3 prev = before;
+      for (int i = j; i < p; ++i) {
+        const PlacedObstacle& ob = obs[a[i]];
+        Vec3 next = i + 1 < p ? Vec3(y.segment<3>(3 * i)) : end;
+        if (i == j) next[c] += h;
+        const WrapResult w = wrap_placed(ob, prev, next, &base[a[i]]);
         if (!w.wrapped()) return false;
-        if (j > 0) jac.block<3, 1>(6 * (j - 1) + 3, col + c) += (ob.world_T_obstacle * w.entry - entry) / h;
-        if (j + 1 < p) jac.block<3, 1>(6 * j, col + c) += (ob.world_T_obstacle * w.exit - exit) / h;
+        if (i > 0) jac.block<3, 1>(3 * (i - 1), 3 * j + c) += ob.world_T_obstacle.rotation * (w.entry - base[a[i]].entry) / h;
+        prev = ob.world_T_obstacle * w.exit;
       }
     }
   }
   return jac.allFinite();
 }
 
-// Good Broyden update of the inverse H from the secant dx, df (f = G(x) − x):
-// H += (dx − H df) (dxᵀ H) / (dxᵀ H df). Skipped when the denominator is ill-conditioned.
-void broyden_update(Matrix& h, const Vector& dx, const Vector& df) {
+// Good Broyden update of the inverse H from the secant dy, df (f = S(y) − y):
+// H += (dy − H df) (dyᵀ H) / (dyᵀ H df). Skipped when the denominator is ill-conditioned.
+void broyden_update(Matrix& h, const Vector& dy, const Vector& df) {
   const Vector h_df = h * df;
-  const Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxSubpathUnknowns> dx_h = dx.transpose() * h;
-  const double denom = dx.dot(h_df);
-  if (!(std::abs(denom) > 1e-3 * dx.squaredNorm())) return;  // near-orthogonal secant: keep H
-  h.noalias() += (dx - h_df) * (dx_h / denom);
+  const Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxSubpathUnknowns> dy_h = dy.transpose() * h;
+  const double denom = dy.dot(h_df);
+  if (!(std::abs(denom) > 1e-3 * dy.squaredNorm())) return;  // near-orthogonal secant: keep H
+  h.noalias() += (dy - h_df) * (dy_h / denom);
+}
+
+// No neighbours to iterate with: one kernel call is exact.
+SubpathSolve solve_single(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
+                          std::span<WrapResult> res) {
+  SubpathSolve solve;
+  if (obs.empty()) return solve;
+  res[0] = wrap_placed(obs[0], start, end, &res[0]);
+  solve.sweeps = 1;
+  return solve;
 }
 
 // Sweeps and quasi-Newton passes from the warm start, at most `max_passes`.
 SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
                      std::span<WrapResult> res, SubpathJacobian& jacobian, int max_passes) {
   const int n = static_cast<int>(obs.size());
-  assert(n <= kMaxSubpathObstacles);
+  assert(n >= 2 && n <= kMaxSubpathObstacles);
   SubpathSolve solve;
-  if (n == 0) return solve;
-  if (n == 1) {  // no neighbours to iterate with: the kernel is exact in one call
-    res[0] = wrap_placed(obs[0], start, end, &res[0]);
-    solve.sweeps = 1;
-    return solve;
-  }
-  WrapResult next[kMaxSubpathObstacles];
   int active[kMaxSubpathObstacles];
   int p = 0;
-  WrapResult saved[kMaxSubpathObstacles];  // G at the start of the last step, to undo it
-  Vector x, f, x_old, f_old, step;
+  WrapResult* saved = jacobian.step_start.data();
+  Vector y, f, y_old, f_old, step;
   double alpha = 1.0;  // fraction of the last Newton step taken
   int active_old[kMaxSubpathObstacles];
   int p_old = 0;
   bool have_old = false, stepped = false, step_fresh = false;
   int failures = 0;
-  // A pass is either a Gauss–Seidel sweep (alternating direction, while the touched set is
-  // settling) or a Jacobi evaluation of every kernel at the current contacts (x, G(x)),
-  // followed by a quasi-Newton step while the set stays the same. A warm start begins with
-  // the latter.
-  bool jacobi = touched_set(res, active, p) != 0;
-  for (int sweep = 0, gs = 0; sweep < max_passes; ++sweep) {
-    solve.sweeps = sweep + 1;
+  // A pass is a Gauss–Seidel sweep: each kernel between the latest contact before it (from
+  // this sweep) and the contact after it (from the last one). While the touched set is
+  // settling the sweeps alternate direction; once it holds, every pass is a forward sweep, a
+  // map y → S(y) of the entries of the touched obstacles after the first (the only contacts
+  // a forward sweep reads from the pass before), followed by a quasi-Newton step on y = S(y).
+  // A warm start begins with the latter.
+  bool newton = touched_set(res, active, p) != 0;
+  for (int pass = 0, gs = 0; pass < max_passes; ++pass) {
+    solve.sweeps = pass + 1;
+    const bool forward = newton || gs % 2 == 0;
+    const unsigned mask = touched_set(res, active, p);
+    if (newton && p >= 2) gather_entries(obs, res, active, p, y);
+    // Converged when no contact that a kernel read from the last pass (forward: the entries
+    // after it, backward: the exits before it) moved by more than the tolerance in this one:
+    // every kernel then saw its neighbours where they are, to the tolerance.
+    // In a quasi-Newton pass a touch state that changes takes effect at the end of the pass:
+    // the other kernels still see the set the step was made for, as if evaluated together.
     double moved = 0.0;
     bool switched = false;
-    for (int step = 0; step < n; ++step) {
-      const int k = jacobi || gs % 2 == 0 ? step : n - 1 - step;
-      // Jacobi: res is not updated within the pass, so every kernel sees the same x.
+    unsigned late = 0;
+    for (int i = 0; i < n; ++i) {
+      const int k = forward ? i : n - 1 - i;
       const WrapResult w = wrap_placed(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k]);
-      if (w.wrapped() != res[k].wrapped()) switched = true;
-      else if (w.wrapped()) moved = std::max({moved, (w.entry - res[k].entry).norm(), (w.exit - res[k].exit).norm()});
-      if (jacobi) next[k] = w;
-      else res[k] = w;
+      if (w.wrapped() != res[k].wrapped()) {
+        switched = true;
+        if (newton) {
+          jacobian.switched[k] = w;
+          late |= 1u << k;
+          continue;
+        }
+      } else if (w.wrapped() && i > 0) {
+        moved = std::max(moved, forward ? (w.entry - res[k].entry).norm() : (w.exit - res[k].exit).norm());
+      }
+      res[k] = w;
     }
-    if (!jacobi) ++gs;
-    if (!switched && moved <= kTangentTolerance) {
-      if (jacobi) std::copy(next, next + n, res.begin());
-      return solve;
-    }
-    if (!jacobi) {  // sweep on; once the set holds, evaluate at a consistent x
-      jacobi = !switched && failures < kNewtonFailures;
+    for (int k = 0; k < n; ++k)
+      if (late & (1u << k)) res[k] = jacobian.switched[k];
+    if (!newton) ++gs;
+    if (!switched && moved <= kTangentTolerance) return solve;
+    if (!newton) {  // sweep on; once the set holds, take Newton steps
+      newton = !switched && failures < kNewtonFailures;
       continue;
     }
-    // Jacobi evaluation at x: f = G(x) − x. A quasi-Newton step that switched a touch state
-    // or did not shrink f enough is undone (back to G of the point it started from); a
-    // stale inverse is then remade, and after kNewtonFailures fresh ones fail, only the
-    // sweeps go on (they converge, if slowly, where Newton keeps overshooting).
-    const unsigned mask = touched_set(res, active, p);
+    // f = S(y) − y. A quasi-Newton step that switched a touch state or did not shrink f
+    // enough is undone (back to the sweep it started from); a stale inverse is then remade,
+    // and after kNewtonFailures fresh ones fail, only the sweeps go on (they converge, if
+    // slowly, where Newton keeps overshooting).
     bool failed = stepped && switched;
     if (!switched && p >= 2) {
-      gather(obs, res, active, p, x);
-      gather(obs, std::span<const WrapResult>(next, n), active, p, f);
-      f -= x;
+      gather_entries(obs, res, active, p, f);
+      f -= y;
       // Sufficient decrease: by kContraction for a full step, proportionally less for a
       // shortened one (a backtracking line search on |f|).
       failed = failed || (stepped && f.norm() > (1.0 - (1.0 - kContraction) * alpha) * f_old.norm());
@@ -210,8 +224,8 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
     if (failed && step_fresh && alpha > kMinStepFraction) {  // backtrack along the Newton step
       alpha *= 0.5;
       std::copy(saved, saved + n, res.begin());
-      x = x_old + alpha * step;
-      scatter(obs, res, active_old, p_old, x);
+      y = y_old + alpha * step;
+      scatter_entries(obs, res, active_old, p_old, y);
       continue;
     }
     if (failed) {
@@ -219,46 +233,45 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
       if (step_fresh) ++failures;
       else jacobian.touched = 0;
       stepped = have_old = false;
-      jacobi = failures < kNewtonFailures;
+      newton = failures < kNewtonFailures;
       continue;
     }
-    std::copy(next, next + n, res.begin());  // status, axis, lengths; contacts from the step
     stepped = false;
     if (switched || p < 2) {  // p < 2: a single touched obstacle between fixed points is exact
-      jacobi = !switched;
+      newton = !switched;
       have_old = false;
       continue;
     }
     const bool fresh = jacobian.touched != mask;
     if (fresh) {
       Matrix jac;
-      if (!difference_jacobian(start, end, obs, std::span<const WrapResult>(next, n), active, p, x, jac)) {
+      if (!difference_jacobian(start, end, obs, res, active, p, y, jac)) {
         jacobian.touched = 0;  // a touch state flips within the step: sweep on
-        jacobi = false;
+        newton = false;
         have_old = false;
         continue;
       }
       jacobian.inverse = jac.partialPivLu().inverse();
       jacobian.touched = mask;
-    } else if (have_old && (x - x_old).norm() > kMinSecantStep) {
-      broyden_update(jacobian.inverse, x - x_old, f - f_old);
+    } else if (have_old && (y - y_old).norm() > kMinSecantStep) {
+      broyden_update(jacobian.inverse, y - y_old, f - f_old);
     }
-    x_old = x;
+    y_old = y;
     f_old = f;
     have_old = true;
     step.noalias() = -(jacobian.inverse * f);
-    x += step;
+    y += step;
     alpha = 1.0;
     p_old = p;
     std::copy(active, active + p, active_old);
-    if (!x.allFinite()) {
+    if (!y.allFinite()) {
       jacobian.touched = 0;
-      jacobi = false;
+      newton = false;
       have_old = false;
       continue;
     }
-    std::copy(next, next + n, saved);
-    scatter(obs, res, active, p, x);
+    std::copy(res.begin(), res.begin() + n, saved);
+    scatter_entries(obs, res, active, p, y);
     stepped = true;
     step_fresh = fresh;
   }
@@ -301,7 +314,8 @@ bool solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObs
     for (int k = 0; k < n; ++k)
       if (mask & (1u << k)) chosen[m++] = obs[k];
     SubpathJacobian jacobian;
-    const SubpathSolve part = iterate(start, end, std::span(chosen, m), std::span(chosen_res, m), jacobian, kSetPasses);
+    const SubpathSolve part = m <= 1 ? solve_single(start, end, std::span(chosen, m), std::span(chosen_res, m))
+                                     : iterate(start, end, std::span(chosen, m), std::span(chosen_res, m), jacobian, kSetPasses);
     solve.sweeps += part.sweeps + 1;
     if (part.status != PathStatus::converged) continue;
     WrapResult trial[kMaxSubpathObstacles];  // left-out obstacles: straight
@@ -323,6 +337,7 @@ bool solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObs
 
 SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
                            std::span<WrapResult> res, SubpathJacobian& jacobian) {
+  if (obs.size() <= 1) return solve_single(start, end, obs, res);
   SubpathSolve solve = iterate(start, end, obs, res, jacobian, kMaxSweeps);
   if (solve.status == PathStatus::converged) return solve;
   jacobian.touched = 0;  // made for a set that did not hold
@@ -332,6 +347,7 @@ SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const P
 
 SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
                            std::span<WrapResult> res) {
+  if (obs.size() <= 1) return solve_single(start, end, obs, res);
   SubpathJacobian jacobian;
   return solve_subpath(start, end, obs, res, jacobian);
 }

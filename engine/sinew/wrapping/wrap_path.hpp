@@ -8,6 +8,7 @@
 // only linearly (the seed's up-to-8-frame lag). The inverse Jacobian is made by finite
 // differences of the kernels once, then kept up to date by Broyden updates across
 // evaluations (SubpathJacobian), so a warm evaluation costs a few kernel calls per obstacle.
+#include <array>
 #include <span>
 #include <vector>
 
@@ -32,8 +33,8 @@ inline constexpr int kMaxSweeps = 50;
 inline constexpr int kMaxSetSearchObstacles = 4;
 // Most obstacles between two fixed points (sizes the Newton system; no heap).
 inline constexpr int kMaxSubpathObstacles = 8;
-// Unknowns of the Newton system: a 3-D exit and entry per gap between touched obstacles.
-inline constexpr int kMaxSubpathUnknowns = 6 * (kMaxSubpathObstacles - 1);
+// Unknowns of the Newton system: the 3-D entry of each touched obstacle after the first.
+inline constexpr int kMaxSubpathUnknowns = 3 * (kMaxSubpathObstacles - 1);
 
 // An obstacle placed in the world for this evaluation.
 struct PlacedObstacle {
@@ -66,12 +67,17 @@ struct SubpathSolve {
   int sweeps = 0;
 };
 
-// The inverse Jacobian of the contact residual G(x) − x (world) for one touched set, kept
-// with the warm start between evaluations. Fixed capacity: no heap.
+// The quasi-Newton state of a sub-path, kept with the warm start between evaluations: the
+// inverse Jacobian of S(y) − y (S a forward sweep, y the entries it carries, world) for one
+// touched set. Fixed capacity: no heap.
 struct SubpathJacobian {
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSubpathUnknowns, kMaxSubpathUnknowns>;
   unsigned touched = 0;  // bit k set: obstacle k touched; 0: no valid inverse
   Matrix inverse;
+  // Workspace, not state, kept here so that a solve constructs no results of its own: the
+  // sweep the last quasi-Newton step started from (to undo the step), and the results of a
+  // pass that switched touch states (applied at the end of the pass).
+  std::array<WrapResult, kMaxSubpathObstacles> step_start, switched;
 };
 
 // Solves start → obstacles[0..n) → end, n <= kMaxSubpathObstacles. `results` holds the
