@@ -338,8 +338,28 @@ bool solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObs
 SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
                            std::span<WrapResult> res, SubpathJacobian& jacobian) {
   if (obs.size() <= 1) return solve_single(start, end, obs, res);
+  int active[kMaxSubpathObstacles];
+  int p = 0;
+  const unsigned warm = touched_set(res, active, p);
+  Vec3 warm_entry[kMaxSubpathObstacles];
+  for (int j = 0; j < p; ++j) warm_entry[j] = res[active[j]].entry;
+  if (warm != 0 && warm == jacobian.motion_touched)
+    for (int j = 0; j < p; ++j) res[active[j]].entry += jacobian.entry_motion[active[j]];
   SubpathSolve solve = iterate(start, end, obs, res, jacobian, kMaxSweeps);
-  if (solve.status == PathStatus::converged) return solve;
+  jacobian.motion_touched = 0;
+  if (solve.status == PathStatus::converged) {
+    int now[kMaxSubpathObstacles];
+    int q = 0;
+    if (touched_set(res, now, q) != warm || warm == 0) return solve;
+    bool smooth = true;
+    for (int j = 0; j < p; ++j) {
+      const int k = active[j];
+      jacobian.entry_motion[k] = res[k].entry - warm_entry[j];
+      smooth = smooth && jacobian.entry_motion[k].norm() <= kPredictorLimit * obstacle_scale(obs[k]);
+    }
+    if (smooth) jacobian.motion_touched = warm;
+    return solve;
+  }
   jacobian.touched = 0;  // made for a set that did not hold
   if (solve_by_sets(start, end, obs, res, solve)) solve.status = PathStatus::converged;
   return solve;

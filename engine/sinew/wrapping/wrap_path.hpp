@@ -31,6 +31,10 @@ inline constexpr int kMaxSweeps = 50;
 // touched sets (2^n fixed-set solves, each verified over all obstacles) before reporting
 // not_converged.
 inline constexpr int kMaxSetSearchObstacles = 4;
+// Largest motion of an entry in one solve, in obstacle scales, that the next solve
+// extrapolates: along a motion sampled at 60 Hz an entry moves ~0.02 r per frame; postures
+// further apart are not a smooth motion and start from the previous solution itself.
+inline constexpr double kPredictorLimit = 0.1;
 // Most obstacles between two fixed points (sizes the Newton system; no heap).
 inline constexpr int kMaxSubpathObstacles = 8;
 // Unknowns of the Newton system: the 3-D entry of each touched obstacle after the first.
@@ -74,6 +78,10 @@ struct SubpathJacobian {
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxSubpathUnknowns, kMaxSubpathUnknowns>;
   unsigned touched = 0;  // bit k set: obstacle k touched; 0: no valid inverse
   Matrix inverse;
+  // How far each touched obstacle's entry moved in the last solve (obstacle frame), and the
+  // touched set it moved with (0: none): the predictor of the next solve's start.
+  std::array<Vec3, kMaxSubpathObstacles> entry_motion;
+  unsigned motion_touched = 0;
   // Workspace, not state, kept here so that a solve constructs no results of its own: the
   // sweep the last quasi-Newton step started from (to undo the step), and the results of a
   // pass that switched touch states (applied at the end of the pass).
@@ -83,6 +91,9 @@ struct SubpathJacobian {
 // Solves start → obstacles[0..n) → end, n <= kMaxSubpathObstacles. `results` holds the
 // previous solution on entry (the warm start; default-constructed results mean a cold start)
 // and the solution on return; `jacobian` likewise (default-constructed: made when needed).
+// Along a smooth motion (every entry moved less than kPredictorLimit obstacle scales in the
+// last solve, the touched set unchanged) the passes start from the warm start moved on by
+// the last solve's motion, a linear predictor.
 SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obstacles,
                            std::span<WrapResult> results, SubpathJacobian& jacobian);
 
