@@ -269,12 +269,14 @@ bool over_rim(const Vec3& o, const Vec3& i, double r, double half, double e, dou
 }  // namespace
 
 WrapResult wrap_sphere(const Vec3& o, const Vec3& i, double r) {
-  const double no = o.norm(), ni = i.norm();
-  if (no <= r || ni <= r) return straight_wrap(o, i, WrapStatus::endpoint_inside);
+  // Squared distances: |O| and |I| themselves are not needed (fewer square roots on the
+  // path every pass of a multi-obstacle solve takes).
+  const double no2 = o.squaredNorm(), ni2 = i.squaredNorm(), r2 = r * r;
+  if (no2 <= r2 || ni2 <= r2) return straight_wrap(o, i, WrapStatus::endpoint_inside);
   const Vec3 c = o.cross(i);
   const double s = c.norm();
-  const double lo = std::sqrt(no * no - r * r);  // seed eq. 5.1
-  const double li = std::sqrt(ni * ni - r * r);  // seed eq. 5.2
+  const double lo = std::sqrt(no2 - r2);  // seed eq. 5.1
+  const double li = std::sqrt(ni2 - r2);  // seed eq. 5.2
   // φ = θ − β_o − β_i: θ the angle O–centre–I (atan2, not seed 5.8's asin), β the angle at the
   // centre between O (I) and its tangent point, cos β = r/|O| (complement of 5.3/5.4). One atan2
   // of e^{iθ}·e^{−iβ_o}·e^{−iβ_i}, from (O·I + i|O×I|)(r − i·lo)(r − i·li) unnormalised, instead
@@ -287,17 +289,17 @@ WrapResult wrap_sphere(const Vec3& o, const Vec3& i, double r) {
   if (phi <= 0.0) return straight_wrap(o, i, WrapStatus::straight);
 
   WrapResult w;
-  const Vec3 eo = o / no, ei = i / ni;
-  if (s <= kCollinearTolerance * no * ni) {
+  if (s * s <= kCollinearTolerance * kCollinearTolerance * no2 * ni2) {
     w.status = WrapStatus::degenerate;
-    w.axis = fixed_normal(eo);
+    w.axis = fixed_normal(o.normalized());
   } else {
     w.status = WrapStatus::wrapped;
     w.axis = c / s;
   }
   // In the wrapping plane, angles turn about axis n; n × ê points from ê towards I.
-  w.entry = (r / no) * (r * eo + lo * w.axis.cross(eo));  // seed eq. 5.6
-  w.exit = (r / ni) * (r * ei - li * w.axis.cross(ei));   // seed eq. 5.5
+  // Seed eqs. 5.6, 5.5 with ê = O/|O|: (r/|O|)(r ê + lo n × ê) = (r/|O|²)(r O + lo n × O).
+  w.entry = (r / no2) * (r * o + lo * w.axis.cross(o));
+  w.exit = (r / ni2) * (r * i - li * w.axis.cross(i));
   w.arc_angle = phi;
   w.surface_length = r * phi;
   w.length = lo + w.surface_length + li;

@@ -161,6 +161,7 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
   int p = 0;
   WrapResult* saved = jacobian.step_start.data();
   Vector y, f, y_old, f_old, step;
+  double f_norm = 0.0, f_old_norm = 0.0;
   double alpha = 1.0;  // fraction of the last Newton step taken
   int active_old[kMaxSubpathObstacles];
   int p_old = 0;
@@ -183,7 +184,7 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
     // every kernel then saw its neighbours where they are, to the tolerance.
     // In a quasi-Newton pass a touch state that changes takes effect at the end of the pass:
     // the other kernels still see the set the step was made for, as if evaluated together.
-    double moved = 0.0;
+    double moved = 0.0;  // m²
     bool switched = false;
     unsigned late = 0;
     for (int i = 0; i < n; ++i) {
@@ -196,15 +197,15 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
           late |= 1u << k;
           continue;
         }
-      } else if (w.wrapped() && i > 0) {
-        moved = std::max(moved, forward ? (w.entry - res[k].entry).norm() : (w.exit - res[k].exit).norm());
+      } else if (w.wrapped() && i > 0) {  // squared: no square roots in the pass
+        moved = std::max(moved, forward ? (w.entry - res[k].entry).squaredNorm() : (w.exit - res[k].exit).squaredNorm());
       }
       res[k] = w;
     }
     for (int k = 0; k < n; ++k)
       if (late & (1u << k)) res[k] = jacobian.switched[k];
     if (!newton) ++gs;
-    if (!switched && moved <= kTangentTolerance) return solve;
+    if (!switched && moved <= kTangentTolerance * kTangentTolerance) return solve;
     if (!newton) {  // sweep on; once the set holds, take Newton steps
       newton = !switched && failures < kNewtonFailures;
       continue;
@@ -219,7 +220,8 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
       f -= y;
       // Sufficient decrease: by kContraction for a full step, proportionally less for a
       // shortened one (a backtracking line search on |f|).
-      failed = failed || (stepped && f.norm() > (1.0 - (1.0 - kContraction) * alpha) * f_old.norm());
+      f_norm = f.norm();
+      failed = failed || (stepped && f_norm > (1.0 - (1.0 - kContraction) * alpha) * f_old_norm);
     }
     if (failed && step_fresh && alpha > kMinStepFraction) {  // backtrack along the Newton step
       alpha *= 0.5;
@@ -258,6 +260,7 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
     }
     y_old = y;
     f_old = f;
+    f_old_norm = f_norm;
     have_old = true;
     step.noalias() = -(jacobian.inverse * f);
     y += step;
