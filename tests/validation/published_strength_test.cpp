@@ -61,7 +61,7 @@ TEST(PublishedStrength, EveryDirectionIsTested) {
 
 TEST(StrengthCalibration, TheModelFileRecordsTheFit) {
   // models/default_arm.yaml records, under each fitted muscle's pcsa, the fit's σ_max
-  // ("# max_stress: 729.4   # strength fit, ...": not applied yet, the file says why); the fit,
+  // ("# max_stress: 735.3   # strength fit, ...": not applied yet, the file says why); the fit,
   // rerun from 600 kPa, must give them (to the 0.1 kPa the file keeps).
   std::ifstream file(std::string(SINEW_SOURCE_DIR) + "/models/default_arm.yaml");
   ASSERT_TRUE(file) << "models/default_arm.yaml";
