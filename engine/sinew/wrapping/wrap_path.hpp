@@ -1,13 +1,13 @@
 #pragma once
 // Sub-paths over several obstacles in order, between two fixed points (origin, via point or
 // insertion). Each obstacle is wrapped by its kernel between its neighbours' contacts; the
-// contacts are iterated until no tangent point moves by more than kTangentTolerance,
+// contacts are iterated until no contact a kernel read moves by more than kTangentTolerance,
 // warm-started from the previous solution: Gauss–Seidel sweeps settle which obstacles are
-// touched, then quasi-Newton steps on the contact points between touched obstacles (the
-// fixed point x = G(x) of the kernels) converge superlinearly where plain sweeps converge
-// only linearly (the seed's up-to-8-frame lag). The inverse Jacobian is made by finite
-// differences of the kernels once, then kept up to date by Broyden updates across
-// evaluations (SubpathJacobian), so a warm evaluation costs a few kernel calls per obstacle.
+// touched, then quasi-Newton steps on the entries a forward sweep carries (the fixed point
+// y = S(y)) converge superlinearly where plain sweeps converge only linearly (the seed's
+// up-to-8-frame lag). The inverse Jacobian is made by finite differences of the sweep once,
+// then kept up to date by Broyden updates across evaluations (SubpathJacobian), so a warm
+// evaluation costs a few kernel calls per obstacle (docs/wrapping.md).
 #include <array>
 #include <span>
 #include <vector>
