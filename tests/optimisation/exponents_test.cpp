@@ -192,10 +192,9 @@ TEST(Exponents, ConvergeAndAgreeWithIpopt) {
   }
 }
 
-TEST(Exponents, DefaultModelElbowFlexion) {
-  // The default model, elbow at 90°, 10 N·m of flexion, every axis of the seed constrained: the
-  // shoulder-girdle muscles act about SC alone and, with no SC torque asked for, their optimum
-  // is 0 with a vanishing multiplier (the case the barrier method alone cannot finish).
+// The default model, elbow at 90°, 10 N·m of elbow flexion asked for, every axis of the seed
+// constrained (the seed's problem).
+ActivationProblem elbow_flexion_problem() {
   const Model model = load_default_model();
   Data data = make_data(model);
   data.q[model.coordinate_index("UH")] = M_PI / 2.0;
@@ -206,8 +205,17 @@ TEST(Exponents, DefaultModelElbowFlexion) {
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
   tau[model.coordinate_index("UH")] = 10.0;
   fill_activation_problem(model, data, axes_used, tau, problem);
+  return problem;
+}
+
+TEST(Exponents, DefaultModelElbowFlexion) {
+  // The default model, elbow at 90°, 10 N·m of flexion, every axis of the seed constrained: the
+  // shoulder-girdle muscles act about SC alone and, with no SC torque asked for, their optimum
+  // is 0 with a vanishing multiplier (the case the barrier method alone cannot finish).
+  ActivationProblem problem = elbow_flexion_problem();
+  const int axes_used = static_cast<int>(problem.torque_per_activation.rows());
   const Eigen::Index n = problem.torque_per_activation.cols();
-  ActivationSolver solver(static_cast<int>(axes_used.size()), static_cast<int>(n));
+  ActivationSolver solver(axes_used, static_cast<int>(n));
   for (Cost cost : {Cost::sum_power, Cost::stress}) {
     for (double p : {1.5, 2.0, 3.0, 4.0, 5.5, 6.0, 10.0}) {
       problem.cost = cost;
@@ -301,23 +309,15 @@ TEST(PrimalNewton, ReleasesABoundWhoseMultiplierHasTheWrongSignAndKeepsOneWithTh
 // Beyond the barrier method's reach on the default model (it stalls for p = 15 on 10 N·m of
 // elbow flexion at 90°, every seed axis constrained), the continuation in p gives the answer.
 TEST(Exponents, ContinuationInTheExponentFinishesWhereTheBarrierStalls) {
-  const Model model = load_default_model();
-  Data data = make_data(model);
-  data.q[model.coordinate_index("UH")] = M_PI / 2.0;
-  evaluate(model, data);
-  const std::vector<int> axes_used = default_constrained_axes(model);
-  ActivationProblem problem;
-  make_activation_problem(model, static_cast<int>(axes_used.size()), problem);
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
-  tau[model.coordinate_index("UH")] = 10.0;
-  fill_activation_problem(model, data, axes_used, tau, problem);
+  ActivationProblem problem = elbow_flexion_problem();
+  const int axes_used = static_cast<int>(problem.torque_per_activation.rows());
   problem.cost = Cost::sum_power;
   problem.exponent = 15.0;
   const Eigen::Index n = problem.torque_per_activation.cols();
-  ActivationSolver without(static_cast<int>(axes_used.size()), static_cast<int>(n));
+  ActivationSolver without(axes_used, static_cast<int>(n));
   without.settings.exponent_continuation = false;
   EXPECT_NE(without.solve(problem).status, SolveStatus::optimal);  // the case the continuation is for
-  ActivationSolver solver(static_cast<int>(axes_used.size()), static_cast<int>(n));
+  ActivationSolver solver(axes_used, static_cast<int>(n));
   const ActivationSolution& s = solver.solve(problem);
   ASSERT_EQ(s.status, SolveStatus::optimal) << s.reason;
   double beta = 0.0;

@@ -440,6 +440,10 @@ bool ActivationSolver::cross_over(const ActivationProblem& problem, double p, do
   return solved;
 }
 
+double ActivationSolver::slack_capacity(const ActivationProblem& problem, Eigen::Index k) {
+  return std::abs(problem.inequality_bounds[k]) + problem.inequality_matrix.row(k).cwiseAbs().sum() + 1.0;
+}
+
 void ActivationSolver::solve_linear(const ActivationProblem& problem, double log_scale) {
   const Eigen::Index m = axes_, n = muscles_, k = problem.inequality_matrix.rows();
   LpStatus status;
@@ -456,8 +460,7 @@ void ActivationSolver::solve_linear(const ActivationProblem& problem, double log
     linear_b_.tail(k) = problem.inequality_bounds;
     linear_c_.head(n) = kappa_;
     linear_upper_.head(n) = upper_;
-    for (Eigen::Index j = 0; j < k; ++j)
-      linear_upper_[n + j] = std::abs(problem.inequality_bounds[j]) + G.row(j).cwiseAbs().sum() + 1.0;
+    for (Eigen::Index j = 0; j < k; ++j) linear_upper_[n + j] = slack_capacity(problem, j);
     status = linear_lp_.solve(linear_e_, linear_b_, linear_c_, linear_lower_, linear_upper_);
   }
   solution_.iterations = linear_lp_.iterations();
@@ -513,8 +516,7 @@ void ActivationSolver::solve_min_max(const ActivationProblem& problem) {
     min_max_e_.block(m + n, 0, k, n) = G;
     min_max_e_.block(m + n, 2 * n + 1, k, k).setIdentity();
     min_max_b_.segment(m + n, k) = problem.inequality_bounds;
-    for (Eigen::Index j = 0; j < k; ++j)
-      min_max_upper_[2 * n + 1 + j] = std::abs(problem.inequality_bounds[j]) + G.row(j).cwiseAbs().sum() + 1.0;
+    for (Eigen::Index j = 0; j < k; ++j) min_max_upper_[2 * n + 1 + j] = slack_capacity(problem, j);
   }
   const LpStatus status = min_max_lp_.solve(min_max_e_.topLeftCorner(rows, cols), min_max_b_.head(rows),
                                             min_max_c_.head(cols), min_max_lower_.head(cols),

@@ -81,6 +81,9 @@ class ActivationSolver {
   // The LP criteria; with G a <= g its rows join the LP with slack columns (as phase 1 below).
   void solve_linear(const ActivationProblem& problem, double log_scale);
   void solve_min_max(const ActivationProblem& problem);
+  // The upper bound W_k of the slack r_k of G_k a + r_k = g_k in the LPs: more slack than any
+  // box activation leaves (|g_k| + Σ_i |G_ki| + 1), so adding r changes no answer.
+  static double slack_capacity(const ActivationProblem& problem, Eigen::Index k);
   // [A; G] stacked and scaled (columns by κ, rows equilibrated), h_ = κ upper_.
   void stack_rows(const ActivationProblem& problem);
   // M = diag(row) A diag(1/κ), b = row τ, h = κ upper: the dual's and primal's scaled units.

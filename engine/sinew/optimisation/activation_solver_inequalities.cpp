@@ -280,7 +280,7 @@ bool ActivationSolver::finish_on_rows(const ActivationProblem& problem, double p
 
 double ActivationSolver::feasibility_margin(const ActivationProblem& problem) {
   // Phase 1 of the simplex on A a = τ, G a + w = g, a in the box, 0 <= w <= W: W_k is more slack
-  // than any box activation leaves (|g_k| + Σ|G_ki|), so this system is feasible exactly when
+  // than any box activation leaves (slack_capacity), so this system is feasible exactly when
   // the request is, and an infeasible answer comes with phase 1's Farkas ray, verified by the LP
   // (dense_lp.hpp). Where the dual method neither converges nor finds a ray that checks out.
   const Eigen::Index m = axes_, k = inequalities_, n = muscles_;
@@ -293,8 +293,7 @@ double ActivationSolver::feasibility_margin(const ActivationProblem& problem) {
   feasibility_b_.tail(k) = problem.inequality_bounds;
   feasibility_lower_.setZero();
   feasibility_upper_.head(n) = upper_;
-  for (Eigen::Index j = 0; j < k; ++j)
-    feasibility_upper_[n + j] = std::abs(problem.inequality_bounds[j]) + G.row(j).cwiseAbs().sum() + 1.0;
+  for (Eigen::Index j = 0; j < k; ++j) feasibility_upper_[n + j] = slack_capacity(problem, j);
   const LpStatus status =
       feasibility_lp_.solve(feasibility_e_, feasibility_b_, feasibility_c_, feasibility_lower_, feasibility_upper_);
   return status == LpStatus::infeasible ? feasibility_lp_.check().farkas : 0.0;
