@@ -136,9 +136,9 @@ ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
     : axes_(axes), muscles_(muscles), newton_(axes, muscles), primal_(axes, muscles), barrier_(axes, muscles),
       linear_lp_(axes + inequalities, muscles + inequalities),
       min_max_lp_(axes + muscles + inequalities, 2 * muscles + 1 + inequalities),
-      linear_e_(Eigen::MatrixXd::Zero(axes + inequalities, muscles + inequalities)),
-      linear_b_(axes + inequalities), linear_c_(Eigen::VectorXd::Zero(muscles + inequalities)),
-      linear_lower_(Eigen::VectorXd::Zero(muscles + inequalities)), linear_upper_(muscles + inequalities),
+      slack_e_(Eigen::MatrixXd::Zero(axes + inequalities, muscles + inequalities)),
+      slack_b_(axes + inequalities), slack_lower_(Eigen::VectorXd::Zero(muscles + inequalities)),
+      slack_upper_(muscles + inequalities), linear_c_(Eigen::VectorXd::Zero(muscles + inequalities)),
       linear_duals_(axes + inequalities),
       min_max_e_(Eigen::MatrixXd::Zero(axes + muscles + inequalities, 2 * muscles + 1 + inequalities)),
       scaled_(axes, muscles), min_max_b_(Eigen::VectorXd::Zero(axes + muscles + inequalities)),
@@ -155,9 +155,7 @@ ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
       stacked_nu_(axes + inequalities), interior_mu_(axes + inequalities), interior_y_(muscles),
       shrunk_stacked_b_(axes + inequalities),
       feasibility_lp_(axes + inequalities, muscles + inequalities),
-      feasibility_e_(axes + inequalities, muscles + inequalities), feasibility_b_(axes + inequalities),
-      feasibility_c_(Eigen::VectorXd::Zero(muscles + inequalities)), feasibility_lower_(muscles + inequalities),
-      feasibility_upper_(muscles + inequalities) {
+      feasibility_c_(Eigen::VectorXd::Zero(muscles + inequalities)) {
   stable_newton_.set_equality_rows(axes);
   stable_newton_.torque_units = &stacked_units_;
   solution_.inequality_multipliers = Eigen::VectorXd::Zero(inequalities);
@@ -444,24 +442,27 @@ double ActivationSolver::slack_capacity(const ActivationProblem& problem, Eigen:
   return std::abs(problem.inequality_bounds[k]) + problem.inequality_matrix.row(k).cwiseAbs().sum() + 1.0;
 }
 
+void ActivationSolver::slack_system(const ActivationProblem& problem) {
+  const Eigen::Index m = axes_, n = muscles_, k = inequalities_;
+  slack_e_.setZero();
+  slack_e_.topLeftCorner(m, n) = problem.torque_per_activation;
+  slack_e_.bottomLeftCorner(k, n) = problem.inequality_matrix;
+  slack_e_.bottomRightCorner(k, k).setIdentity();
+  slack_b_.head(m) = problem.torques;
+  slack_b_.tail(k) = problem.inequality_bounds;
+  slack_upper_.head(n) = upper_;
+  for (Eigen::Index j = 0; j < k; ++j) slack_upper_[n + j] = slack_capacity(problem, j);
+}
+
 void ActivationSolver::solve_linear(const ActivationProblem& problem, double log_scale) {
-  const Eigen::Index m = axes_, n = muscles_, k = problem.inequality_matrix.rows();
+  const Eigen::Index n = muscles_, k = problem.inequality_matrix.rows();
   LpStatus status;
   if (k == 0) {
     status = linear_lp_.solve(problem.torque_per_activation, problem.torques, kappa_, zeros_, upper_);
   } else {
-    // G a + r = g, 0 <= r <= W_k (more slack than any box activation leaves, as feasibility_margin).
-    const Eigen::MatrixXd& G = problem.inequality_matrix;
-    linear_e_.setZero();
-    linear_e_.topLeftCorner(m, n) = problem.torque_per_activation;
-    linear_e_.bottomLeftCorner(k, n) = G;
-    linear_e_.bottomRightCorner(k, k).setIdentity();
-    linear_b_.head(m) = problem.torques;
-    linear_b_.tail(k) = problem.inequality_bounds;
+    slack_system(problem);
     linear_c_.head(n) = kappa_;
-    linear_upper_.head(n) = upper_;
-    for (Eigen::Index j = 0; j < k; ++j) linear_upper_[n + j] = slack_capacity(problem, j);
-    status = linear_lp_.solve(linear_e_, linear_b_, linear_c_, linear_lower_, linear_upper_);
+    status = linear_lp_.solve(slack_e_, slack_b_, linear_c_, slack_lower_, slack_upper_);
   }
   solution_.iterations = linear_lp_.iterations();
   solution_.activations = linear_lp_.x().head(n);

@@ -84,6 +84,7 @@ class ActivationSolver {
   // The upper bound W_k of the slack r_k of G_k a + r_k = g_k in the LPs: more slack than any
   // box activation leaves (|g_k| + Σ_i |G_ki| + 1), so adding r changes no answer.
   static double slack_capacity(const ActivationProblem& problem, Eigen::Index k);
+  void slack_system(const ActivationProblem& problem);
   // [A; G] stacked and scaled (columns by κ, rows equilibrated), h_ = κ upper_.
   void stack_rows(const ActivationProblem& problem);
   // M = diag(row) A diag(1/κ), b = row τ, h = κ upper: the dual's and primal's scaled units.
@@ -118,8 +119,11 @@ class ActivationSolver {
   BarrierMethod barrier_;
   DenseLp linear_lp_;   // Σ κ a (p = 1); rows: A a = τ, G a + r = g; cols: a, r
   DenseLp min_max_lp_;  // rows: A a = τ, w_i a_i - t + s_i = 0, G a + r = g; cols: a, t, s, r
-  Eigen::MatrixXd linear_e_;
-  Eigen::VectorXd linear_b_, linear_c_, linear_lower_, linear_upper_, linear_duals_;
+  // [A 0; G I] [a; r] = [τ; g], 0 <= a <= upper_, 0 <= r <= W (slack_system): the rows with
+  // slack columns, for the linear cost's LP and the phase 1 of feasibility_margin.
+  Eigen::MatrixXd slack_e_;
+  Eigen::VectorXd slack_b_, slack_lower_, slack_upper_;
+  Eigen::VectorXd linear_c_, linear_duals_;
   Eigen::MatrixXd min_max_e_, scaled_;
   Eigen::VectorXd min_max_b_, min_max_duals_, min_max_c_, min_max_lower_, min_max_upper_;
   Eigen::VectorXd kappa_, row_, b_, h_, y_, torque_units_, mu_, nu_, ray_, residual_;
@@ -134,10 +138,9 @@ class ActivationSolver {
   Eigen::VectorXd stacked_rhs_, stacked_b_, stacked_row_, stacked_units_, stacked_mu_, stacked_nu_;
   Eigen::VectorXd interior_mu_, interior_y_;  // the interior point's answer while it is polished
   Eigen::VectorXd shrunk_stacked_b_;
-  // Phase 1 on [A 0; G I] [a; w] = [τ; g] (feasibility_margin).
+  // Phase 1 on the slack system (feasibility_margin): no cost.
   DenseLp feasibility_lp_;
-  Eigen::MatrixXd feasibility_e_;
-  Eigen::VectorXd feasibility_b_, feasibility_c_, feasibility_lower_, feasibility_upper_;
+  Eigen::VectorXd feasibility_c_;
   double stable_warm_exponent_ = 0.0;
   ActivationSolution solution_;
 };

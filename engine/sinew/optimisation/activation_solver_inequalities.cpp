@@ -283,19 +283,9 @@ double ActivationSolver::feasibility_margin(const ActivationProblem& problem) {
   // than any box activation leaves (slack_capacity), so this system is feasible exactly when
   // the request is, and an infeasible answer comes with phase 1's Farkas ray, verified by the LP
   // (dense_lp.hpp). Where the dual method neither converges nor finds a ray that checks out.
-  const Eigen::Index m = axes_, k = inequalities_, n = muscles_;
-  const Eigen::MatrixXd& G = problem.inequality_matrix;
-  feasibility_e_.setZero();
-  feasibility_e_.topLeftCorner(m, n) = problem.torque_per_activation;
-  feasibility_e_.bottomLeftCorner(k, n) = G;
-  feasibility_e_.bottomRightCorner(k, k).setIdentity();
-  feasibility_b_.head(m) = problem.torques;
-  feasibility_b_.tail(k) = problem.inequality_bounds;
-  feasibility_lower_.setZero();
-  feasibility_upper_.head(n) = upper_;
-  for (Eigen::Index j = 0; j < k; ++j) feasibility_upper_[n + j] = slack_capacity(problem, j);
+  slack_system(problem);
   const LpStatus status =
-      feasibility_lp_.solve(feasibility_e_, feasibility_b_, feasibility_c_, feasibility_lower_, feasibility_upper_);
+      feasibility_lp_.solve(slack_e_, slack_b_, feasibility_c_, slack_lower_, slack_upper_);
   return status == LpStatus::infeasible ? feasibility_lp_.check().farkas : 0.0;
 }
 
