@@ -25,26 +25,18 @@ void BM_WrapSphere(benchmark::State& state) {
 }
 BENCHMARK(BM_WrapSphere);
 
-void BM_WrapCylinder(benchmark::State& state) {
+void BM_WrapCylinder(benchmark::State& state, double length) {
   int k = 0;
   const Vec3 i(-0.25, 0.0, 0.05);
   for (auto _ : state) {
-    const WrapResult w = wrap_cylinder(moving(Vec3(0.25, 0.0, -0.25), k++, 0.01), i, 0.1, 0.25, Vec3(0, 1, 0));
+    const WrapResult w = wrap_cylinder(moving(Vec3(0.25, 0.0, -0.25), k++, 0.01), i, 0.1, length, Vec3(0, 1, 0));
     benchmark::DoNotOptimize(w);
   }
 }
-BENCHMARK(BM_WrapCylinder);  // the contact runs past the lower end: the path crosses its rim
-
-// The same line on a cylinder long enough that the contact stays on the mantle.
-void BM_WrapCylinderMantle(benchmark::State& state) {
-  int k = 0;
-  const Vec3 i(-0.25, 0.0, 0.05);
-  for (auto _ : state) {
-    const WrapResult w = wrap_cylinder(moving(Vec3(0.25, 0.0, -0.25), k++, 0.01), i, 0.1, 1.0, Vec3(0, 1, 0));
-    benchmark::DoNotOptimize(w);
-  }
-}
-BENCHMARK(BM_WrapCylinderMantle);
+// Length 0.25: the contact runs past the lower end part of the time, and the path crosses its
+// rim; length 1: the same line stays on the mantle.
+BENCHMARK_CAPTURE(BM_WrapCylinder, over_rim, 0.25);
+BENCHMARK_CAPTURE(BM_WrapCylinder, mantle, 1.0);
 
 // Ellipsoid of the humeral head's size (semi-axes 2.4, 2.0, 2.8 cm), the line sliding over
 // it. Cold: every call starts from the planar guesses; warm: from the previous call's result

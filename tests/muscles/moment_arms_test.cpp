@@ -97,6 +97,15 @@ Eigen::VectorXd lengths_at(const Model& model, Data& data) {
   return l;
 }
 
+// Lengths (and line states) with coordinate c moved by ±kStep from data's posture. Both probes
+// start from the evaluated path, so they differentiate the path the line is on: a cylinder
+// without a side can give two stationary paths (docs/wrapping.md).
+struct CentralProbe {
+  Eigen::VectorXd up, down;
+  std::vector<LineState> up_lines, down_lines;
+};
+CentralProbe central_probe(const Model& model, const Data& data, Data& probe, int c);
+
 // A random posture within the limits (coordinate box and humerothoracic range) with the scapula
 // solved on the thorax.
 bool random_posture(const Model& model, Data& data, std::mt19937& rng) {
@@ -139,6 +148,20 @@ TEST(MomentArms, ExactlyZeroAboutJointsALineDoesNotCross) {
   EXPECT_GT(checked, 1000);
 }
 
+CentralProbe central_probe(const Model& model, const Data& data, Data& probe, int c) {
+  CentralProbe r;
+  probe.q = data.q;
+  probe.lines = data.lines;
+  probe.q[c] = data.q[c] + kStep;
+  r.up = lengths_at(model, probe);
+  r.up_lines = probe.lines;
+  probe.lines = data.lines;
+  probe.q[c] = data.q[c] - kStep;
+  r.down = lengths_at(model, probe);
+  r.down_lines = probe.lines;
+  return r;
+}
+
 TEST(MomentArms, EqualMinusLengthDerivative) {
   const Model model = load_default_model();
   Data data = make_data(model), probe = make_data(model);
@@ -149,24 +172,15 @@ TEST(MomentArms, EqualMinusLengthDerivative) {
     if (!random_posture(model, data, rng)) continue;
     ++postures;
     for (int c = 0; c < nq; ++c) {
-      // Both probes start from the evaluated path, so they differentiate the path the line is
-      // on: a cylinder without a side can give two stationary paths (docs/wrapping.md).
-      probe.q = data.q;
-      probe.lines = data.lines;
-      probe.q[c] = data.q[c] + kStep;
-      const Eigen::VectorXd up = lengths_at(model, probe);
-      const auto up_status = probe.lines;
-      probe.lines = data.lines;
-      probe.q[c] = data.q[c] - kStep;
-      const Eigen::VectorXd down = lengths_at(model, probe);
+      const CentralProbe d = central_probe(model, data, probe, c);
       for (int l = 0; l < static_cast<int>(model.lines.size()); ++l) {
         // Smooth only where neither side changes which obstacles are touched.
-        if (!line_is_smooth(up_status[l]) || !line_is_smooth(probe.lines[l]) ||
-            !same_contacts(up_status[l], probe.lines[l]) || !same_contacts(data.lines[l], probe.lines[l])) {
+        if (!line_is_smooth(d.up_lines[l]) || !line_is_smooth(d.down_lines[l]) ||
+            !same_contacts(d.up_lines[l], d.down_lines[l]) || !same_contacts(data.lines[l], d.down_lines[l])) {
           ++skipped;
           continue;
         }
-        const double fd = -(up[l] - down[l]) / (2.0 * kStep);
+        const double fd = -(d.up[l] - d.down[l]) / (2.0 * kStep);
         const double r = data.moment_arms(c, l);
         ASSERT_NEAR(r, fd, kRelTolerance * std::max(std::abs(fd), kScaleFloor))
             << model.lines[l].name << " about " << model.coordinates[c].name << " at posture " << k;
@@ -193,20 +207,13 @@ TEST(MomentArms, EqualMinusLengthDerivativeOverARim) {
       if (line_is_smooth(data.lines[l]) && rim_contacts(model, data.lines[l]) > 0) over_rim.push_back(l);
     if (over_rim.empty()) continue;
     for (int c = 0; c < nq; ++c) {
-      probe.q = data.q;
-      probe.lines = data.lines;
-      probe.q[c] = data.q[c] + kStep;
-      const Eigen::VectorXd up = lengths_at(model, probe);
-      const auto up_lines = probe.lines;
-      probe.lines = data.lines;
-      probe.q[c] = data.q[c] - kStep;
-      const Eigen::VectorXd down = lengths_at(model, probe);
+      const CentralProbe d = central_probe(model, data, probe, c);
       for (int l : over_rim) {
-        if (!line_is_smooth(up_lines[l]) || !line_is_smooth(probe.lines[l]) || !same_contacts(up_lines[l], probe.lines[l]) ||
-            !same_contacts(data.lines[l], probe.lines[l]) || rim_contacts(model, up_lines[l]) == 0 ||
-            rim_contacts(model, probe.lines[l]) == 0)
+        if (!line_is_smooth(d.up_lines[l]) || !line_is_smooth(d.down_lines[l]) ||
+            !same_contacts(d.up_lines[l], d.down_lines[l]) || !same_contacts(data.lines[l], d.down_lines[l]) ||
+            rim_contacts(model, d.up_lines[l]) == 0 || rim_contacts(model, d.down_lines[l]) == 0)
           continue;
-        const double fd = -(up[l] - down[l]) / (2.0 * kStep);
+        const double fd = -(d.up[l] - d.down[l]) / (2.0 * kStep);
         ASSERT_NEAR(data.moment_arms(c, l), fd, kRelTolerance * std::max(std::abs(fd), kScaleFloor))
             << model.lines[l].name << " about " << model.coordinates[c].name << " at posture " << k;
         ++checked;
