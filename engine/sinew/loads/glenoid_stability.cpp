@@ -67,9 +67,8 @@ GlenoidStability make_glenoid_stability(const Model& model, int axes, int first_
   const int lines = static_cast<int>(model.lines.size());
   GlenoidStability s{first_row,
                      Eigen::Matrix<double, Eigen::Dynamic, 3>(rows, 3),
-                     make_joint_reactions(model),
-                     Eigen::VectorXd::Zero(lines),
                      Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, lines),
+                     std::vector<char>(model.bodies.size()),
                      Vec3::Zero(),
                      DenseLp(axes + rows, lines + 1 + rows),
                      Eigen::MatrixXd::Zero(axes + rows, lines + 1 + rows),
@@ -79,6 +78,7 @@ GlenoidStability make_glenoid_stability(const Model& model, int axes, int first_
                      Eigen::VectorXd::Zero(lines + 1 + rows)};
   for (int k = 0; k < sides; ++k) s.normals.row(k) = side_normal(model.glenoid, sides, k).transpose();
   s.normals.row(sides) = Vec3::UnitX().transpose();  // compression: f · x >= 0
+  for (std::size_t b = 0; b < model.bodies.size(); ++b) s.humeral[b] = is_distal(model, model.glenoid.joint, static_cast<int>(b));
   return s;
 }
 
@@ -88,15 +88,21 @@ void fill_glenoid_stability(const Model& model, const Data& data, const HandLoad
   const int lines = static_cast<int>(model.lines.size()), rows = static_cast<int>(s.normals.rows());
   const int joint = g.joint, scapula = model.joints[joint].parent;
   const Mat3 world_R_glenoid = data.world_T_body[scapula].rotation * g.parent_T_glenoid.rotation;
-  // f₀: the head's force on the glenoid from the weights and the hand load alone.
-  compute_joint_reactions(model, data, s.zero_tensions, hand, weights, s.reactions);
-  s.loads_force = world_R_glenoid.transpose() * -s.reactions.joints[joint].force;
+  // f₀: the head's force on the glenoid from the weights and the hand load alone: with no
+  // tension, the joint holds the humerus's subtree against the external forces on it, so the
+  // head passes their sum on (compute_joint_reactions with zero tensions, without its moments).
+  Vec3 external = Vec3::Zero();
+  if (weights)
+    for (std::size_t b = 0; b < model.bodies.size(); ++b)
+      if (s.humeral[b]) external += model.bodies[b].mass * model.gravity;
+  if (model.hand_body >= 0 && s.humeral[model.hand_body]) external += hand.force;
+  s.loads_force = world_R_glenoid.transpose() * external;
   // C: per line, F_max times its unit-tension forces on the bodies distal to GH (they act on
   // the humerus's subtree, and the head passes them to the glenoid).
   for (int l = 0; l < lines; ++l) {
     Vec3 pull = Vec3::Zero();
     for (const LineContact& c : data.lines[l].contacts)
-      if (is_distal(model, joint, c.body)) pull += c.force;
+      if (s.humeral[c.body]) pull += c.force;
     s.per_activation.col(l) = model.max_force(l) * (world_R_glenoid.transpose() * pull);
   }
   if (problem.inequality_matrix.rows() < s.first_row + rows) {  // (grown once)

@@ -16,6 +16,8 @@
 //
 // in newtons (n_k unit normals). Inscribed: every force the rows admit is inside the cone; the
 // cone's boundary lies at most polygon_angular_error() outside the polygon.
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "sinew/loads/joint_reactions.hpp"
@@ -48,9 +50,8 @@ double degrees_outside_rim(const GlenoidLoad& load);
 struct GlenoidStability {
   int first_row = 0;                                 // the rows' first row in G a <= g
   Eigen::Matrix<double, Eigen::Dynamic, 3> normals;  // [sides + 1 x 3] unit, glenoid frame; last: x
-  JointReactions reactions;                          // workspace for f₀
-  Eigen::VectorXd zero_tensions;                     // [lines]
   Eigen::Matrix<double, 3, Eigen::Dynamic> per_activation;  // [3 x lines] C, N per unit activation
+  std::vector<char> humeral;                         // [bodies] distal to GH (the head passes its loads on)
   Vec3 loads_force = Vec3::Zero();                   // f₀, N, glenoid frame
   // The nearest reachable force of an unstable request (nearest_glenoid_force): an LP
   // min t s.t. A a = τ, G a - t + s = g, on [a, t, s].
