@@ -4,6 +4,9 @@
 #include <random>
 
 #include "reference_solvers.hpp"
+#include "sinew/evaluate.hpp"
+#include "sinew/model/load_model.hpp"
+#include "sinew/optimisation/posture_solve.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
 #include "sinew/optimisation/feasible_range.hpp"
 
@@ -91,6 +94,63 @@ TEST(FeasibleRanges, WithInequalitiesAgreeWithClp) {
     }
   }
   EXPECT_GT(narrower, 10);  // the rows bind on these draws
+}
+
+TEST(FeasibleRanges, OnTheDefaultModelWithTheGirdleAndTheConeAgreeWithClp) {
+  // The ranges `sinew pose` prints: the default model's girdle rows, contact and cone rows at
+  // random postures and elbow torques, each LP started cold (a fresh workspace per posture).
+  // Before, 66 of the 3200 ended not_converged (E x = b missed by 1e-3 and more, or cycling
+  // to the limit) and 11 claimed ranges 1-100 N·m narrower than CLP's, certified by a duality
+  // gap measured against multipliers of 1e15.
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> torque(-5.0, 5.0);
+  int ranges = 0, unsettled = 0, compared = 0;
+  for (int t = 0; t < 400; ++t) {
+    for (int c = 0; c < static_cast<int>(model.coordinates.size()); ++c) {
+      const Coordinate& co = model.coordinates[c];
+      if (co.driver == CoordinateDriver::user) data.q[c] = std::uniform_real_distribution<double>(co.lower, co.upper)(rng);
+    }
+    evaluate(model, data);
+    if (data.scapulothoracic.status != ScapulothoracicStatus::converged) continue;
+    PostureSolver solver(model, data, PostureSolveOptions{});
+    PostureLoads loads;
+    loads.torques.emplace_back(model.coordinate_index("UH"), torque(rng));
+    if (!solver.solve(model, data, loads, false)) continue;
+    const ActivationProblem& p = solver.problem();
+    const Eigen::Index m = p.torque_per_activation.rows(), n = p.torque_per_activation.cols(),
+                       k = p.inequality_matrix.rows();
+    FeasibleRanges cold(static_cast<int>(m), static_cast<int>(n), static_cast<int>(k));
+    const auto& r = cold.compute(p);
+    Eigen::MatrixXd E(m + k, n);
+    E << p.torque_per_activation, p.inequality_matrix;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), one = Eigen::VectorXd::Ones(n);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      ++ranges;
+      if (r[j].status == RangeStatus::not_converged) {
+        ++unsettled;
+        continue;
+      }
+      ASSERT_EQ(r[j].status, RangeStatus::ok) << t << " " << j;  // the request itself is met
+      Eigen::VectorXd lo(m + k), hi(m + k), x;
+      lo << p.torques, Eigen::VectorXd::Constant(k, -1e30);
+      hi << p.torques, p.inequality_bounds;
+      lo[j] = -1e30;
+      hi[j] = 1e30;
+      double f_max = 0.0, f_min = 0.0;
+      const Eigen::VectorXd row = p.torque_per_activation.row(j).transpose();
+      ASSERT_EQ(test::clp_solve(E, lo, hi, -row, zero, one, x, f_max), test::ClpResult::optimal);
+      ASSERT_EQ(test::clp_solve(E, lo, hi, row, zero, one, x, f_min), test::ClpResult::optimal);
+      EXPECT_NEAR(r[j].max, -f_max, clp_tolerance * (1.0 + std::abs(f_max))) << t << " " << j;
+      EXPECT_NEAR(r[j].min, f_min, clp_tolerance * (1.0 + std::abs(f_min))) << t << " " << j;
+      ++compared;
+    }
+  }
+  std::printf("%d ranges at the default model's random postures: %d not_converged, %d equal to CLP's\n", ranges,
+              unsettled, compared);
+  EXPECT_GT(ranges, 3000);
+  EXPECT_LE(unsettled, 8);  // still: degenerate runs whose every restart ends unverified
 }
 
 TEST(FeasibleRanges, ReportOtherAxesInfeasible) {

@@ -137,26 +137,23 @@ LpGap lp_gap(const Eigen::Ref<const Eigen::MatrixXd>& E, const Eigen::Ref<const 
              const Eigen::Ref<const Eigen::VectorXd>& upper, const Eigen::Ref<const Eigen::VectorXd>& x,
              const Eigen::Ref<const Eigen::VectorXd>& y) {
   LpGap gap;
-  double primal = 0.0, scale = 0.0;
-  for (Eigen::Index j = 0; j < E.rows(); ++j) {
-    gap.dual_bound += b[j] * y[j];
-    scale += std::abs(b[j] * y[j]);
-  }
+  double primal = 0.0, spread = 0.0;
+  for (Eigen::Index j = 0; j < E.rows(); ++j) gap.dual_bound += b[j] * y[j];
   for (Eigen::Index k = 0; k < E.cols(); ++k) {
-    double d = c[k], d_scale = std::abs(c[k]);
-    for (Eigen::Index j = 0; j < E.rows(); ++j) {
-      d -= E(j, k) * y[j];
-      d_scale += std::abs(E(j, k) * y[j]);
-    }
+    double d = c[k];
+    for (Eigen::Index j = 0; j < E.rows(); ++j) d -= E(j, k) * y[j];
     const double bound = lower[k] * d < upper[k] * d ? lower[k] : upper[k];  // the minimiser
     gap.dual_bound += bound * d;
-    scale += std::abs(bound) * d_scale;
     primal += c[k] * x[k];
-    scale += std::abs(c[k] * x[k]);
+    spread += std::abs(c[k]) * (upper[k] - lower[k]);
   }
+  // Relative to how far the objective can move over the box, not to the sizes of the bound's
+  // own terms: near-singular bases give multipliers of 1e15 whose terms cancel to a bound
+  // thousands below the optimum while the gap stays 1e-13 of those terms (the default model's
+  // feasible-range LPs did, claiming ranges that CLP shows 1-100 N·m too narrow).
   const double difference = primal - gap.dual_bound;
   gap.relative = !std::isfinite(difference) ? std::numeric_limits<double>::infinity()
-                                            : ratio(std::max(difference, 0.0), scale);
+                                            : ratio(std::max(difference, 0.0), spread);
   return gap;
 }
 

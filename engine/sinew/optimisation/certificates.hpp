@@ -12,7 +12,7 @@ struct ClaimTolerances {
   double torque = 1e-9;
   // optimal, power costs: relative complementarity of the KKT conditions (power_kkt_error).
   double kkt = 1e-9;
-  // optimal, linear programmes: duality gap relative to the sizes of its terms (lp_gap).
+  // optimal, linear programmes: duality gap relative to the objective's spread over the box (lp_gap).
   double gap = 1e-9;
   // infeasible: the Farkas margin must exceed this fraction of its own rounding scale, a
   // few hundred times the worst-case rounding of a 35-term sum (farkas_margin).
@@ -67,8 +67,8 @@ InequalityCheck inequality_check(const Eigen::Ref<const Eigen::MatrixXd>& G,
                                  const Eigen::Ref<const Eigen::VectorXd>& lambda);
 
 struct LpGap {
-  double relative = 0.0;    // (cᵀx - bound) / (Σ|c_k x_k| + Σ|b_j y_j| + Σ_k |x̄_k| Σ_j |E_jk y_j|),
-                            // x̄_k the bound attaining the min below
+  double relative = 0.0;    // (cᵀx - bound) / Σ_k |c_k| (u_k - l_k): of the objective's spread
+                            // over the box
   double dual_bound = 0.0;  // bᵀy + Σ_k min(l_k d_k, u_k d_k), d = c - Eᵀy: <= the LP optimum
 };
 // Weak duality of min cᵀx s.t. E x = b, l <= x <= u (finite bounds): for any y the bound above

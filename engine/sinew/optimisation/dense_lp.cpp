@@ -39,7 +39,10 @@ DenseLp::DenseLp(int max_rows, int max_cols)
       upper_(max_cols + max_rows), cost_(max_cols + max_rows), reduced_(max_cols + max_rows),
       reduced_scale_(max_cols + max_rows),
       row_scale_(max_rows), col_scale_(max_cols), solution_(max_cols), duals_(max_rows),
-      check_residual_(max_rows), cost_in_(max_cols), basis_(max_rows), is_basic_(max_cols + max_rows) {}
+      check_residual_(max_rows), cost_in_(max_cols), basis_(max_rows), is_basic_(max_cols + max_rows) {
+  rescue_.basic.reserve(static_cast<std::size_t>(max_rows));
+  rescue_.at_upper.reserve(static_cast<std::size_t>(max_cols));
+}
 
 void DenseLp::price() {
   const int total = cols_ + rows_;
@@ -360,8 +363,46 @@ LpStatus DenseLp::solve(const Eigen::Ref<const Eigen::MatrixXd>& E,
     keep_scaling = true;
     status = solve(E, b, c, lower, upper, start, nullptr);
     iterations_ += warm_iterations;
+  } else if (!warm_started_ && !rescuing_ && (status == LpStatus::not_verified || status == LpStatus::iteration_limit)) {
+    status = rescue_solve(status, E, b, c, lower, upper, start);
   }
   optimal_ = status == LpStatus::optimal;
+  return status;
+}
+
+LpStatus DenseLp::rescue_solve(LpStatus status, const Eigen::Ref<const Eigen::MatrixXd>& E,
+                               const Eigen::Ref<const Eigen::VectorXd>& b, const Eigen::Ref<const Eigen::VectorXd>& c,
+                               const Eigen::Ref<const Eigen::VectorXd>& lower,
+                               const Eigen::Ref<const Eigen::VectorXd>& upper, const Eigen::VectorXd* start) {
+  // The tableau is updated pivot by pivot, never refactored, and after long degenerate runs it
+  // can drift or end on a near-singular basis: over 400 random postures of the default model
+  // with the girdle and the cone, 70 of the 3200 feasible-range LPs ended unverified (E x = b
+  // missed by 1e-3 or more, multipliers of 1e15, or cycling to the iteration limit); with
+  // these restarts 8 do (lp_test.cpp). First the final basis, refactored from E (as a warm
+  // start, which then finishes by the primal or the dual simplex); then the plain bounds.
+  const int spent = iterations_;
+  rescuing_ = true;
+  rescue_.basic.resize(static_cast<std::size_t>(rows_));
+  rescue_.at_upper.resize(static_cast<std::size_t>(cols_));
+  rescue_.valid = true;
+  for (int i = 0; i < rows_ && rescue_.valid; ++i) {
+    rescue_.valid = basis_[i] < cols_;  // an artificial still basic: no basis of E to refactor
+    rescue_.basic[static_cast<std::size_t>(i)] = basis_[i];
+  }
+  for (int j = 0; j < cols_; ++j) rescue_.at_upper[static_cast<std::size_t>(j)] = !is_basic_[j] && x_[j] >= upper_[j];
+  int rescued = 0;
+  if (rescue_.valid) {
+    keep_scaling = true;
+    status = solve(E, b, c, lower, upper, start, &rescue_);
+    rescued += iterations_;
+  }
+  if (start && status != LpStatus::optimal && status != LpStatus::infeasible) {
+    keep_scaling = true;
+    status = solve(E, b, c, lower, upper, nullptr, nullptr);
+    rescued += iterations_;
+  }
+  rescuing_ = false;
+  iterations_ = spent + rescued;
   return status;
 }
 

@@ -50,7 +50,9 @@ class DenseLp {
   // warm: optional basis of an earlier solve of the same shape. Where it is nonsingular and
   // primal feasible for this E, b and bounds, phase 1 is skipped and phase 2 starts there
   // (warm_started()); otherwise the solve starts as without it. Either way the answer is
-  // certified as below, so a warm start changes the pivots, not what is claimed.
+  // certified as below, so a warm start changes the pivots, not what is claimed. A cold
+  // answer that fails its check (a drifted tableau, or cycling to max_iterations) is solved
+  // again from its own basis refactored from E, then from the plain bounds (no start).
   LpStatus solve(const Eigen::Ref<const Eigen::MatrixXd>& E,
                  const Eigen::Ref<const Eigen::VectorXd>& b,
                  const Eigen::Ref<const Eigen::VectorXd>& c,
@@ -76,6 +78,13 @@ class DenseLp {
   bool keep_scaling = false;
 
  private:
+  // A cold solve that failed its check, solved again (rescue_solve).
+  LpStatus rescue_solve(LpStatus status, const Eigen::Ref<const Eigen::MatrixXd>& E,
+                        const Eigen::Ref<const Eigen::VectorXd>& b, const Eigen::Ref<const Eigen::VectorXd>& c,
+                        const Eigen::Ref<const Eigen::VectorXd>& lower, const Eigen::Ref<const Eigen::VectorXd>& upper,
+                        const Eigen::VectorXd* start);
+  LpBasis rescue_;    // the failed solve's final basis, refactored from E (capacity: max sizes)
+  bool rescuing_ = false;
   LpStatus run();
   // Phase 1's start: nonbasic columns at the bound `high` picks, one artificial per row
   // carrying the residual. Returns the scale of the rows (phase 1's feasibility test).
