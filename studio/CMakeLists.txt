@@ -7,7 +7,7 @@ pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_library(sinew_studio_core STATIC
-  activations.cpp background_run.cpp bone_mesh.cpp bone_meshes.cpp camera.cpp chart_rows.cpp document.cpp editor.cpp interaction.cpp joint_loads.cpp line_path.cpp
+  activations.cpp background_run.cpp bone_mesh.cpp bone_meshes.cpp camera.cpp chart_rows.cpp document.cpp editor.cpp interaction.cpp joint_loads.cpp line_path.cpp ranges_worker.cpp
   playback.cpp scenario.cpp scene.cpp script.cpp tubes.cpp)
 target_include_directories(sinew_studio_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(sinew_studio_core PUBLIC sinew_engine PRIVATE yaml-cpp PkgConfig::TINYXML2)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ranges_worker.hpp"
 #include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/loads/static_torques.hpp"
 #include "sinew/optimisation/model_problem.hpp"
@@ -65,6 +66,14 @@ PostureSolveOptions solve_options(const Document& doc) {
   return o;
 }
 
+void clear_ranges(SolveResult& s, int coordinates) {
+  s.has_feasible_range = false;
+  s.feasible_low.setZero(coordinates);
+  s.feasible_high.setZero(coordinates);
+  s.range_known.assign(static_cast<std::size_t>(coordinates), false);
+  s.ranges_version = 0;
+}
+
 }  // namespace
 
 void solve_activations(Document& doc) {
@@ -73,11 +82,12 @@ void solve_activations(Document& doc) {
   const int nl = static_cast<int>(m.lines.size()), nq = static_cast<int>(m.coordinates.size());
   s.activation.setZero(nl);
   s.failing_axes.clear();
-  s.has_feasible_range = false;
   s.ranges_pending = false;
-  s.feasible_low.setZero(nq);
-  s.feasible_high.setZero(nq);
-  s.range_known.assign(nq, false);
+  s.ranges_requested = false;
+  // With the ranges on a worker, the last ones stay shown until the next arrive (a drag's
+  // bands then follow it a frame behind instead of blinking off each frame).
+  const bool keep_shown_ranges = doc.ranges_worker && doc.ranges_wanted && s.range_known.size() == std::size_t(nq);
+  if (!keep_shown_ranges) clear_ranges(s, nq);
   s.note.clear();
   s.reacted = false;
   s.has_contact = false;
@@ -85,6 +95,7 @@ void solve_activations(Document& doc) {
   required_torques(doc);
   if (nl == 0) {
     s.status = SolveStatus::no_lines;
+    clear_ranges(s, nq);
     return;
   }
   if (!doc.solver || doc.solver->criterion != doc.settings.criterion || doc.solver->stability != doc.settings.stability ||
@@ -104,19 +115,21 @@ void solve_activations(Document& doc) {
     return loads;
   };
   const bool ranges = doc.ranges_wanted;
-  bool solved = doc.solver->solver.solve(m, doc.data, pose_loads(doc.solver->solver), ranges);
+  const bool ranges_now = ranges && !doc.ranges_worker;  // else handed over once solved
+  bool solved = doc.solver->solver.solve(m, doc.data, pose_loads(doc.solver->solver), ranges_now);
   if (!solved && doc.solver->solver.balanced()) {
     // The girdle's pivots were chosen at an earlier posture and are singular here: choose them
     // again at this one (as `sinew pose` would, starting here).
     doc.solver = std::make_shared<SolverCache>(m, doc.data, solve_options(doc), doc.settings.criterion, doc.settings.constrained,
                                                doc.muscle_version);
-    solved = doc.solver->solver.solve(m, doc.data, pose_loads(doc.solver->solver), ranges);
+    solved = doc.solver->solver.solve(m, doc.data, pose_loads(doc.solver->solver), ranges_now);
   }
   const PostureSolver& solver = doc.solver->solver;
   s.girdle = solver.balanced();
   s.stable = solver.stable();
   s.axes = solver.axes();
   if (!solved) {
+    clear_ranges(s, nq);
     s.status = SolveStatus::not_converged;
     s.note = solver.indeterminate();
     return;
@@ -127,7 +140,9 @@ void solve_activations(Document& doc) {
   if (s.status == SolveStatus::optimal) s.activation = sol.activations;
   for (int k : sol.failing_axes) s.failing_axes.push_back(solver.axes()[k]);
   s.ranges_pending = true;
-  if (ranges || s.status == SolveStatus::infeasible) solve_ranges(doc);
+  // An infeasible request's message names the reachable range of each failing axis: now.
+  if (s.status == SolveStatus::infeasible) solve_ranges(doc);
+  else if (ranges) request_ranges(doc);
   s.reacted = solver.reacted();
   if (s.reacted) s.glenoid = solver.reactions().glenoid;
   if (const ThoraxContact* c = solver.contact(); s.reacted && c) {
@@ -137,20 +152,35 @@ void solve_activations(Document& doc) {
 }
 
 void solve_ranges(Document& doc) {
-  auto& s = doc.solve;
-  if (!s.ranges_pending || !doc.solver) return;
+  if (!doc.solve.ranges_pending || !doc.solver) return;
   PostureSolver& solver = doc.solver->solver;
   solver.compute_ranges();
-  const auto& ranges = solver.ranges();
-  for (std::size_t k = 0; k < solver.axes().size() && k < ranges.size(); ++k) {
+  fill_ranges(doc, doc.version, solver.axes(), solver.ranges());
+}
+
+void request_ranges(Document& doc) {
+  if (!doc.solve.ranges_pending || !doc.solver) return;
+  if (!doc.ranges_worker) return solve_ranges(doc);
+  const PostureSolver& solver = doc.solver->solver;
+  doc.ranges_worker->submit(doc.version, solver.problem(), solver.offsets(), solver.axes());
+  doc.solve.ranges_requested = true;
+}
+
+void fill_ranges(Document& doc, std::uint64_t version, const std::vector<int>& axes, const std::vector<AxisRange>& ranges) {
+  auto& s = doc.solve;
+  clear_ranges(s, static_cast<int>(doc.model.coordinates.size()));
+  s.ranges_version = version;
+  for (std::size_t k = 0; k < axes.size() && k < ranges.size(); ++k) {
     if (ranges[k].status != RangeStatus::ok) continue;
-    const int c = solver.axes()[k];
+    const int c = axes[k];
     s.feasible_low[c] = ranges[k].min;
     s.feasible_high[c] = ranges[k].max;
     s.range_known[c] = true;
     s.has_feasible_range = true;
   }
+  if (version != doc.evaluated_version && version != doc.version) return;  // an earlier problem's: still pending
   s.ranges_pending = false;
+  s.ranges_requested = false;
 }
 
 }  // namespace sinew::studio

@@ -423,6 +423,11 @@ int run_app(const AppOptions& o) {
   // Scripts and screenshots step the motion one frame per drawn frame, so that each frame is
   // seen; a person (and --measure-frames) plays it against the clock.
   const bool step_frames = !o.script_file.empty() || !o.screenshot_file.empty();
+  // A person's drag (and --measure-frames) waits for the solve only: the feasible-range LPs run
+  // on a worker and their bands follow a frame or two later. Scripts and screenshots compute
+  // them within the evaluation, so that each frame drawn is final.
+  app.editor.ranges_on_worker(!step_frames);
+  std::vector<double> ranges_times;  // the worker's, per set of ranges collected (s)
   std::string script_screenshot;  // a script's `screenshot FILE`, written after this frame is drawn
   int exit_code = 0;
   while (!glfwWindowShouldClose(window)) {
@@ -466,6 +471,7 @@ int run_app(const AppOptions& o) {
       app.posed_valid = true;
     }
     if (app.editor.evaluate()) engine_times.push_back(app.editor.document().engine_seconds);
+    if (app.editor.collect_ranges()) ranges_times.push_back(app.editor.document().ranges_seconds);
     const Document& doc = app.editor.document();
     // The posture is the motion's frame until the user changes something: until then the
     // solve is that frame's, and the view may show the result's activations there instead.
@@ -559,6 +565,10 @@ int run_app(const AppOptions& o) {
       std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
       return v[v.size() / 2] * 1e3;
     };
+    std::sort(ranges_times.begin(), ranges_times.end());
+    if (!ranges_times.empty())
+      std::printf("feasible ranges on the worker: %zu sets, median %.1f us each\n", ranges_times.size(),
+                  ranges_times[ranges_times.size() / 2] * 1e6);
     std::printf("median ms per frame: scene build %.2f, 3D draw %.2f, panels %.2f, swap %.2f\n", median_ms(scene_times),
                 median_ms(draw_times), median_ms(panel_times), median_ms(swap_times));
     if (app.run.frames() > 0)

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "activations.hpp"
+#include "ranges_worker.hpp"
 #include "sinew/evaluate.hpp"
 #include "sinew/optimisation/model_problem.hpp"
 
@@ -62,10 +63,10 @@ Document make_document(Model model) {
 
 bool evaluate_document(Document& doc) {
   const bool changed = doc.evaluated_version != doc.version;
-  if (!changed && !(doc.ranges_wanted && doc.solve.ranges_pending)) return false;
+  if (!changed && !(doc.ranges_wanted && doc.solve.ranges_pending && !doc.solve.ranges_requested)) return false;
   const auto start = std::chrono::steady_clock::now();
   if (!changed) {
-    solve_ranges(doc);
+    request_ranges(doc);
   } else {
     // The pipeline depends on the posture and the muscles' strength, not on loads or settings.
     if (doc.evaluated_posture.size() != doc.posture.size() || doc.evaluated_posture != doc.posture ||
@@ -83,6 +84,18 @@ bool evaluate_document(Document& doc) {
   doc.engine_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   doc.evaluated_version = doc.version;
+  return true;
+}
+
+bool collect_ranges(Document& doc) {
+  RangesResult r;
+  if (!doc.ranges_worker || !doc.ranges_worker->collect(r)) return false;
+  // Newer than those shown: the last solve's (then none are pending), or, along a drag, an
+  // earlier frame's, shown until the last solve's arrive.
+  if (r.version <= doc.solve.ranges_version || r.version > doc.evaluated_version) return false;
+  if (r.version == doc.evaluated_version && !doc.solve.ranges_requested) return false;
+  fill_ranges(doc, r.version, r.axes, r.ranges);
+  doc.ranges_seconds = r.seconds;
   return true;
 }
 

@@ -59,6 +59,8 @@ struct SolveResult {
   std::vector<bool> range_known;   // [n_coordinates] the range of this axis was computed
   bool has_feasible_range = false;
   bool ranges_pending = false;     // solved without them (not shown): computed once they are
+  bool ranges_requested = false;   // pending, and handed to Document::ranges_worker
+  std::uint64_t ranges_version = 0;  // the document version whose problem the ranges are of (0: none)
   // How the problem was posed (as `sinew pose` does): the girdle in equilibrium on the thorax
   // contact, glenohumeral stability, and the problem's rows (Model::coordinates indices).
   bool girdle = false, stable = false;
@@ -91,6 +93,10 @@ struct Document {
   std::uint64_t evaluated_muscle_version = ~std::uint64_t{0};
   // The activation solver's warm start, kept between evaluations (activations.cpp).
   std::shared_ptr<struct SolverCache> solver;
+  // Set: the feasible ranges of a feasible request are computed on this worker
+  // (ranges_worker.hpp) and arrive through collect_ranges; unset: within the evaluation.
+  std::shared_ptr<class RangesWorker> ranges_worker;
+  double ranges_seconds = 0.0;     // the worker's time for the last ranges collected
 };
 
 // A document at the model's default posture, no loads, the seed's axes constrained
@@ -104,5 +110,9 @@ Document make_document(Model model);
 // the feasible ranges only when wanted (or when pending and now wanted). Returns true when it
 // did any of this.
 bool evaluate_document(Document& doc);
+
+// The worker's ranges, if it has finished those of the last evaluation: into doc.solve.
+// Returns true when they arrived (not a change: the version stays).
+bool collect_ranges(Document& doc);
 
 }  // namespace sinew::studio

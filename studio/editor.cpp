@@ -1,5 +1,7 @@
 #include "editor.hpp"
 
+#include "ranges_worker.hpp"
+
 #include <algorithm>
 
 namespace sinew::studio {
@@ -192,6 +194,21 @@ void Editor::set_motion_frame(const Motion& motion, int f) {
     p = q[k];
   }
   if (moved) changed();
+}
+
+void Editor::ranges_on_worker(bool on) {
+  if (on == static_cast<bool>(doc_.ranges_worker)) return;
+  if (on) doc_.ranges_worker = std::make_shared<RangesWorker>();
+  else {
+    doc_.ranges_worker.reset();
+    doc_.solve.ranges_requested = false;  // still pending: evaluate() computes them
+  }
+}
+
+bool Editor::wait_for_ranges() {
+  if (!doc_.ranges_worker) return false;
+  doc_.ranges_worker->wait();
+  return collect_ranges();
 }
 
 void Editor::replace(const Document& other) {

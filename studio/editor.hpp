@@ -22,6 +22,12 @@ class Editor {
   void touch() { changed(); }
   // Whether anything shows the feasible ranges (Document::ranges_wanted); not a change.
   void want_ranges(bool wanted) { doc_.ranges_wanted = wanted; }
+  // The feasible ranges on a worker thread (the interactive app) or within evaluate().
+  void ranges_on_worker(bool on);
+  // The worker's ranges of the last evaluation, if they are done (collect_ranges).
+  bool collect_ranges() { return sinew::studio::collect_ranges(doc_); }
+  // Waits for the worker, then collects: what a script or a test checks is then final.
+  bool wait_for_ranges();
 
   // Actions. Angles in rad, torques in N·m, forces in N, PCSA in m², stress in Pa.
   void set_coordinate(int coordinate, double value);   // clamped to the coordinate's limits

@@ -309,6 +309,8 @@ void draw_controls(Editor& editor, PanelState& st, int window_height) {
   const Document& doc = editor.document();
   // The engine runs on a change only (document.hpp): its time per evaluation, not per frame.
   ImGui::Text("engine %.1f us/evaluation   %.0f fps", st.engine_seconds_smoothed * 1e6, st.fps);
+  if (doc.ranges_worker && doc.ranges_seconds > 0)
+    ImGui::TextDisabled("feasible ranges %.0f us, on a worker", doc.ranges_seconds * 1e6);
   ImGui::Text("scapula: %s", scapula_status(doc.data.scapulothoracic.status));
   view_section(editor, st);
   // Closed at first, so that the posture and loads keep their place; opened by a message.

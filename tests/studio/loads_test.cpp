@@ -149,5 +149,54 @@ TEST(Loads, EvaluatingWhatChangedGivesWhatAFreshEvaluationGives) {
   EXPECT_FALSE(e.evaluate());
 }
 
+// The interactive app's worker: along a drag the last ranges stay shown until newer ones
+// arrive, an evaluation never hands the same problem over twice, and once the last solve's
+// are done they are those a fresh evaluation computes within itself.
+TEST(Loads, RangesFromTheWorkerAreThoseOfTheLastChange) {
+  Editor e = posed_editor();
+  e.ranges_on_worker(true);
+  const Model& m = e.document().model;
+  const int gh = m.coordinate_index("GH.z"), uh = m.coordinate_index("UH");
+  int collected = 0;
+  for (int step = 0; step < 12; ++step) {
+    e.add_to_coordinate(gh, (step % 3 == 2 ? -1.0 : 1.5) * kDeg);
+    ASSERT_TRUE(e.evaluate());
+    EXPECT_TRUE(e.document().solve.ranges_requested);
+    EXPECT_FALSE(e.evaluate());  // handed over once, not again each frame
+    const bool waited = step % 4 == 3 && e.wait_for_ranges();
+    if (waited) EXPECT_FALSE(e.document().solve.ranges_pending);
+    if ((waited || e.collect_ranges()) && !e.document().solve.ranges_pending) {
+      ++collected;
+      expect_same_solve(e.document(), fresh_evaluation(e.document()), "collected along the drag");
+    }
+    // Until the last solve's arrive, an earlier frame's stay shown: never none along the drag.
+    if (step > 0) EXPECT_TRUE(e.document().solve.has_feasible_range) << step;
+  }
+  EXPECT_GE(collected, 3);  // at least those waited for
+  e.set_torque(uh, 4.0);
+  ASSERT_TRUE(e.evaluate());
+  e.wait_for_ranges();
+  EXPECT_FALSE(e.document().solve.ranges_pending);
+  expect_same_solve(e.document(), fresh_evaluation(e.document()), "after the drag");
+  // An infeasible request's message needs its ranges at once.
+  e.set_torque(uh, e.document().solve.feasible_high[uh] + 20.0);
+  ASSERT_TRUE(e.evaluate());
+  ASSERT_EQ(e.document().solve.status, SolveStatus::infeasible);
+  EXPECT_FALSE(e.document().solve.ranges_pending);
+  EXPECT_TRUE(e.document().solve.range_known[uh]);
+  // Off the worker while some are under way: the next evaluation computes them itself.
+  e.set_torque(uh, 3.0);
+  ASSERT_TRUE(e.evaluate());
+  ASSERT_TRUE(e.document().solve.ranges_requested);
+  e.ranges_on_worker(false);
+  ASSERT_TRUE(e.evaluate());
+  EXPECT_FALSE(e.document().solve.ranges_pending);
+  ASSERT_TRUE(e.document().solve.range_known[uh]);
+  const Document fresh = fresh_evaluation(e.document());
+  ASSERT_TRUE(fresh.solve.range_known[uh]);
+  EXPECT_NEAR(e.document().solve.feasible_low[uh], fresh.solve.feasible_low[uh], 1e-6);
+  EXPECT_NEAR(e.document().solve.feasible_high[uh], fresh.solve.feasible_high[uh], 1e-6);
+}
+
 }  // namespace
 }  // namespace sinew::studio
