@@ -83,9 +83,10 @@ struct SubpathJacobian {
   std::array<Vec3, kMaxSubpathObstacles> entry_motion;
   unsigned motion_touched = 0;
   // Workspace, not state, kept here so that a solve constructs no results of its own: the
-  // sweep the last quasi-Newton step started from (to undo the step), and the results of a
-  // pass that switched touch states (applied at the end of the pass).
-  std::array<WrapResult, kMaxSubpathObstacles> step_start, switched;
+  // sweep the last quasi-Newton step started from (to undo the step), the results of a
+  // pass that switched touch states (applied at the end of the pass), and the pass a cycle
+  // of the iteration is recognised by (wrap_path.cpp, PassCycle).
+  std::array<WrapResult, kMaxSubpathObstacles> step_start, switched, cycle_start;
 };
 
 // Solves start → obstacles[0..n) → end, n <= kMaxSubpathObstacles. `results` holds the
