@@ -341,6 +341,38 @@ TEST(WrapSmoothProperties, WarmStartAgreesWithColdStart) {
     }
 }
 
+// Along a smooth motion each solve starts from the last one's geodesic extended to first
+// order, less the extension's second-order error carried over from the solve before
+// (surface_geodesic.cpp): a chain of warm starts must keep finding the path a cold start
+// finds, frame after frame.
+TEST(WrapSmoothProperties, WarmStartsAlongAMotionAgreeWithColdStarts) {
+  Rng rng;
+  int compared = 0;
+  for (bool torus : {false, true})
+    for (int n = 0; n < test::kRandomCases / 1000; ++n) {
+      const Case c = random_case(torus, rng);
+      Vec3 o, i;
+      do o = rng.in_box(3.0); while (c.clearance(o) < 0.05);
+      do i = rng.in_box(3.0); while (c.clearance(i) < 0.01 || (torus && i.z() * o.z() > 0));
+      // O on a circle of radius 0.05 through its start, 2 mrad of it per frame, speeding up.
+      const Vec3 u = rng.unit(), v = u.unitOrthogonal();
+      WrapResult warm = c.eval(o, i);
+      for (int f = 1; f <= 60 && warm.wrapped(); ++f) {
+        const double a = 2e-3 * f * (1.0 + 0.01 * f);
+        const Vec3 of = o + 0.05 * (std::sin(a) * u + (1.0 - std::cos(a)) * v);
+        if (c.clearance(of) < 0.01) break;
+        const WrapResult next = c.eval(of, i, &warm), fresh = c.eval(of, i);
+        if (next.status != fresh.status || (next.entry - fresh.entry).norm() > 1e-2) break;  // another branch
+        ASSERT_NEAR(next.length, fresh.length, kGeodesicTolerance) << n << " frame " << f;
+        ASSERT_LT((next.entry - fresh.entry).norm(), 1e-7) << n << " frame " << f;
+        warm = next;
+        ++compared;
+      }
+    }
+  EXPECT_GT(compared, test::kRandomCases / 100);
+  std::printf("%d warm solves along motions compared with cold ones\n", compared);
+}
+
 TEST(WrapSmoothProperties, EndpointsInsideNeverProduceNaN) {
   Rng rng;
   for (int n = 0; n < test::kRandomCases / 10; ++n) {

@@ -245,6 +245,10 @@ constexpr int kMaxLengthHalvings = 6;
 // sampled at 60 Hz a contact moves ~0.02 of the size per frame (as kPredictorLimit,
 // wrap_path.hpp); postures further apart start Newton's method from the guess itself.
 constexpr double kExtensionLimit = 0.1;
+// Largest ratio of this solve's extension step to the last one's for which the last
+// solve's second-order error is carried over (scaled by the ratio squared): a step growing
+// faster is not a smooth motion.
+constexpr double kCorrectionRatio = 2.0;
 // Residuals are sines of angles: converged when all are below this (rounding is ~1e-16).
 constexpr double kResidualTolerance = 1e-12;
 // Below this residual one more Newton step leaves an error of the order of its square
@@ -426,6 +430,9 @@ bool solve_surface_wrap(const SmoothSurface& s, const Vec3& o, const Vec3& i, co
   int steps = geodesic_steps(s, len0);
   Vec3 entry = s.project(entry_guess);
   double length = len0;
+  double extension_step = 0.0;  // m: the step from the extension, 0 if none was taken
+  Vec3 extended_entry = Vec3::Zero();
+  double extended_length = 0.0;
   if (warm && (entry - previous->entry).norm() <= kExtensionLimit * s.size() &&
       std::abs(length - previous->length) <= kExtensionLimit * s.size()) {
     // The first Newton step from the previous geodesic extended to the guess (no
@@ -436,6 +443,24 @@ bool solve_surface_wrap(const SmoothSurface& s, const Vec3& o, const Vec3& i, co
         std::hypot(step[0], step[1]) <= kExtensionLimit * s.size()) {
       entry = s.project(entry + step[0] * guess.e1 + step[1] * guess.e2);
       length += step[2];
+      extension_step = step.norm();
+      extended_entry = entry;
+      extended_length = length;
+      // The extension errs to second order in the step (extended_shot). Along a smooth
+      // motion the step and that error change little from one solve to the next, so the
+      // last solve's error, scaled by the squared ratio of the steps, is subtracted in
+      // advance: the integration then starts within the linear finish (kLinearFinish) more
+      // often, one integration instead of two. A start, never a result: Newton's method
+      // converges from it to the same tolerance.
+      if (previous->extension_step > 0.0) {
+        const double ratio = std::min(extension_step / previous->extension_step, kCorrectionRatio);
+        const Vec3 correction = (ratio * ratio) * previous->entry_correction;
+        const double length_correction = (ratio * ratio) * previous->length_correction;
+        if (correction.norm() <= kExtensionLimit * s.size() && std::abs(length_correction) <= kExtensionLimit * s.size()) {
+          entry = s.project(entry + correction);
+          length += length_correction;
+        }
+      }
     }
   }
   Iterate it = evaluate(s, o, i, entry, length, steps);
@@ -460,7 +485,9 @@ bool solve_surface_wrap(const SmoothSurface& s, const Vec3& o, const Vec3& i, co
   const Vec3 turn = it.direction.cross(it.exit_tangent);
   w.axis = turn.norm() > 1e-12 ? Vec3(turn.normalized()) : Vec3(s.unit_normal(it.entry).cross(it.direction));
   w.arc_angle = it.turning;
-  w.shot = {it.entry, it.direction, it.exit, it.exit_tangent, it.length, {it.jacobi[0], it.jacobi[1], it.jacobi[2], it.jacobi[3]}};
+  w.shot = {it.entry, it.direction, it.exit, it.exit_tangent, it.length, {it.jacobi[0], it.jacobi[1], it.jacobi[2], it.jacobi[3]},
+            extension_step, extension_step > 0.0 ? Vec3(it.entry - extended_entry) : Vec3::Zero(),
+            extension_step > 0.0 ? it.length - extended_length : 0.0};
   if (middle != nullptr) *middle = it.middle;
   return true;
 }

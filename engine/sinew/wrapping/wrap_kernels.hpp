@@ -32,6 +32,12 @@ struct GeodesicShot {
   Vec3 exit = Vec3::Zero(), exit_tangent = Vec3::Zero();
   double length = 0.0;                                  // m
   double jacobi[4] = {0.0, 0.0, 0.0, 0.0};              // J₁, J₁', J₂, J₂' at the exit
+  // The solve's first step from the extension (its size in m, 0: none taken) and how far the
+  // solution lay from where that step led (entry, obstacle frame; length): the extension's
+  // second-order error, which the next solve along a smooth motion subtracts in advance.
+  double extension_step = 0.0;
+  Vec3 entry_correction = Vec3::Zero();
+  double length_correction = 0.0;
 };
 
 struct WrapResult {

@@ -153,7 +153,8 @@ SubpathSolve solve_single(const Vec3& start, const Vec3& end, std::span<const Pl
 
 bool same_shot(const GeodesicShot& a, const GeodesicShot& b) {
   return a.entry == b.entry && a.direction == b.direction && a.exit == b.exit && a.exit_tangent == b.exit_tangent &&
-         a.length == b.length && std::equal(a.jacobi, a.jacobi + 4, b.jacobi);
+         a.length == b.length && std::equal(a.jacobi, a.jacobi + 4, b.jacobi) && a.extension_step == b.extension_step &&
+         a.entry_correction == b.entry_correction && a.length_correction == b.length_correction;
 }
 
 // Every field: what a kernel warm-started from the result would read.
