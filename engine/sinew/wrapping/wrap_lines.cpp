@@ -1,6 +1,8 @@
 #include "sinew/wrapping/wrap_lines.hpp"
 
 #include <algorithm>
+#include <new>
+#include <type_traits>
 
 namespace sinew {
 
@@ -70,13 +72,18 @@ LineContact path_contact(ContactKind kind, const Model& model, const Data& data,
 void solve_stretch(const Model& model, LineState& st, int first, int last, const Vec3& a, const Vec3& b) {
   if (first == last) return;
   // PlacedObstacle and WrapResult live side by side in ObstacleWrap; gather views without heap.
-  PlacedObstacle placed[kMaxSubpathObstacles];
-  WrapResult results[kMaxSubpathObstacles];
+  // Copy-constructed into raw storage: default-constructing kMaxSubpathObstacles of each
+  // (their members zeroed, ~4 kB) cost more than the copies, once per stretch.
+  alignas(PlacedObstacle) unsigned char placed_bytes[sizeof(PlacedObstacle) * kMaxSubpathObstacles];
+  alignas(WrapResult) unsigned char result_bytes[sizeof(WrapResult) * kMaxSubpathObstacles];
+  PlacedObstacle* placed = reinterpret_cast<PlacedObstacle*>(placed_bytes);
+  WrapResult* results = reinterpret_cast<WrapResult*>(result_bytes);
   const int n = last - first;
   for (int k = 0; k < n; ++k) {
-    placed[k] = st.obstacles[first + k].placed;
-    results[k] = st.obstacles[first + k].result;
+    new (placed + k) PlacedObstacle(st.obstacles[first + k].placed);
+    new (results + k) WrapResult(st.obstacles[first + k].result);
   }
+  static_assert(std::is_trivially_destructible_v<PlacedObstacle> && std::is_trivially_destructible_v<WrapResult>);
   if (n >= 2 && st.jacobian_span[first] != n) {  // a different stretch from last time: start afresh
     st.jacobians[first] = SubpathJacobian{};
     st.jacobian_span[first] = n;
