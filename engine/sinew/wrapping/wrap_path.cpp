@@ -168,7 +168,8 @@ bool same_result(const WrapResult& a, const WrapResult& b) {
 
 // The iteration is deterministic: between quasi-Newton steps (no step to judge, no secant
 // kept) the passes to come depend only on the results, whether the next pass is a Newton
-// pass, the sweep direction, the failures counted and the inverse Jacobian. When all of
+// pass, the sweep direction, the failures counted and the inverse Jacobian (unless it is
+// marked invalid, touched = 0: it is then remade before it is read). When all of
 // these recur exactly, the passes repeat with period λ and can never converge (the side and
 // end rules switching a touch state back and forth: a path over two obstacles was seen to
 // repeat every 3 passes for all of its 50). Brent's cycle detection (Brent 1980, BIT 20:176):
@@ -188,7 +189,7 @@ struct PassCycle {
   bool recurs(std::span<const WrapResult> res, const WrapResult* kept_res, bool newton_now, int parity_now,
               int failures_now, unsigned touched_now, long version_now) const {
     if (!kept || newton != newton_now || sweep_parity != parity_now || failures != failures_now ||
-        touched != touched_now || jacobian_version != version_now)
+        touched != touched_now || (touched != 0 && jacobian_version != version_now))
       return false;
     for (std::size_t k = 0; k < res.size(); ++k)
       if (!same_result(res[k], kept_res[k])) return false;
