@@ -1,6 +1,7 @@
 #include "load_options.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "checked_options.hpp"
 #include "sinew/error.hpp"
@@ -32,10 +33,15 @@ void LoadOptions::add_equilibrium_to(CLI::App& command) {
       "--seven-axes", seven_axes,
       "The seed's problem: torques about SC.x, SC.z, GH.x, GH.y, GH.z, UH and UR only, with neither the AC "
       "moments nor the thorax's contact on the scapula (default: the whole girdle in equilibrium)");
+  conoid_option = command.add_flag(
+      "--conoid", conoid,
+      "With the girdle in equilibrium: hold the conoid ligament as well (a tension >= 0 from the clavicle to "
+      "the coracoid), so that SC and AC are balanced about every axis");
   balance_sc_y_option = command.add_flag(
       "--balance-sc-y", balance_sc_y,
-      "With the girdle in equilibrium: balance the clavicle's axial rotation (SC.y) as well, which the "
-      "default model's muscles manage in under a third of postures (by default SC carries it, as the ligaments do)");
+      "With the girdle in equilibrium: balance SC.y, the clavicle's protraction, as well without the ligament, "
+      "which the default model's muscles and the thorax contact manage in under a third of postures (by default "
+      "SC carries it, as in the seed's problem)");
 }
 
 void LoadOptions::add_axes_to(CLI::App& command) {
@@ -72,8 +78,8 @@ std::vector<int> LoadOptions::constrained_axes(const Model& model) const {
 }
 
 bool LoadOptions::girdle_equilibrium(const Model& model, bool torque_series) const {
-  return girdle_balanced(model, given(seven_axes_option), given(axes_option), given(balance_sc_y_option), torque_series,
-                         {"", "--seven-axes", "--axes", "--balance-sc-y"});
+  return girdle_balanced(model, given(seven_axes_option), given(axes_option), given(balance_sc_y_option),
+                         given(conoid_option), torque_series, {"", "--seven-axes", "--axes", "--balance-sc-y", "--conoid"});
 }
 
 void LoadOptions::set_cost(ActivationProblem& problem) const {

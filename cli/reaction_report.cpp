@@ -54,6 +54,13 @@ std::string reactions_table(const Model& model, const JointReactions& r, const T
       out += format("  %-3s %9.2f N at (%.4f, %.4f, %.4f) m\n", kGuidePoints[k], contact->forces[k].norm(), p.x(),
                     p.y(), p.z());
     }
+    if (contact->conoid.origin_body >= 0) {
+      const LigamentPull& l = contact->conoid;
+      out += format("Conoid ligament: its tension (N), pulling the scapula towards the clavicle\n"
+                    "  %9.2f N from (%.4f, %.4f, %.4f) m on the scapula to (%.4f, %.4f, %.4f) m on the clavicle\n",
+                    l.tension, l.insertion.x(), l.insertion.y(), l.insertion.z(), l.origin.x(), l.origin.y(),
+                    l.origin.z());
+    }
   }
   return out;
 }
@@ -92,6 +99,15 @@ void reactions_json(JsonWriter& json, const Model& model, const JointReactions& 
         .key("magnitude").value(contact->forces[k].norm())
         .end_object();
   json.end_array();
+  if (contact->conoid.origin_body < 0) return;
+  const LigamentPull& l = contact->conoid;
+  json.key("conoid")
+      .begin_object()
+      .key("origin").vector(l.origin)
+      .key("insertion").vector(l.insertion)
+      .key("direction").vector(l.direction)
+      .key("tension").value(l.tension)
+      .end_object();
 }
 
 }  // namespace sinew::cli

@@ -136,7 +136,8 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   settings.exponent = criterion.exponent;
   // As `sinew pose`: the girdle in equilibrium (with a hand load) and stability by default.
   settings.girdle = o.criterion.girdle_equilibrium(model, torques != nullptr);
-  settings.balance_clavicle_axial = o.criterion.balance_sc_y;
+  settings.conoid = o.criterion.conoid;
+  settings.balance_sc_y = o.criterion.balance_sc_y;
   settings.stability = !o.criterion.no_stability;
   settings.lengths = o.lengths;
   settings.moment_arms = o.moment_arms;

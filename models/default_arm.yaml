@@ -163,6 +163,16 @@ scapulothoracic:
   #        Clin Biomech 16:735-743 (10 subjects, 23 humerus positions); coefficients as coded in
   #        DAS3's estimate_shoulder_angles.m.
   rhythm: {offset: 0.65460403, ratio: 0}
+  # Conoid ligament, from the clavicle's conoid tubercle (origin, clavicle frame) to the base of
+  # the coracoid (insertion, scapula frame): [DAS3] model_struct conoid_origin and
+  # conoid_insertion. The girdle's equilibrium holds it as a tension of unknown size >= 0 along
+  # the line between them (as AnyBody's reaction; docs/joint_loads.md): only the line is used.
+  # DAS3's spring (conoid_length 0.0174 m at rest, conoid_stiffness 80000 N/m, chosen to match
+  # cadaver force-displacement data, Harris et al. 2000, Am J Sports Med 28:103) is not: with
+  # these two points the ligament is at least 24.5 mm long over DAS3's whole AC range (AC_y,
+  # AC_z, AC_x box), 46.9 mm at DAS3's default posture and 58.0 mm at this model's, so at rest
+  # length 17.4 mm it would always pull with 570 N or more.
+  conoid: {origin: [0.1365, 0.0206, 0.0136], insertion: [-0.0536, -0.0009, -0.0266]}
 
 # Humerothoracic range of motion (docs/model_file.md, Range of motion): where the humerus may point and
 # turn relative to the thorax, over the GH box above, whatever the girdle posture. Plane of

@@ -120,6 +120,9 @@ class Solution:
             (N), its angles (deg), ellipse, loaded (a force to judge), compressive, inside.
         thorax_contact: when optimal with the girdle balanced: [TS, AI] each {position,
             normal, force} (m, unit, N; world), the thorax's push on the scapula.
+        conoid: when optimal with the girdle balanced on the conoid ligament: {origin,
+            insertion, direction, tension} (m, m, unit, N; world): its pull on the scapula is
+            tension x direction (from the insertion towards the origin on the clavicle).
     """
 
     evaluation: Evaluation
@@ -144,6 +147,7 @@ class Solution:
     joint_reactions: Optional[Dict[str, Dict[str, np.ndarray]]]
     glenoid: Optional[Dict[str, Any]]
     thorax_contact: Optional[List[Dict[str, np.ndarray]]]
+    conoid: Optional[Dict[str, Any]]
 
     @property
     def optimal(self) -> bool:
@@ -291,7 +295,7 @@ class Model:
               hand_load: Optional[Sequence[float]] = None, hand_moment: Optional[Sequence[float]] = None,
               weights: Optional[bool] = None, stability: bool = True, cost: str = "sum_squares",
               exponent: Optional[float] = None, axes: Optional[Sequence[str]] = None,
-              seven_axes: bool = False, balance_sc_y: bool = False,
+              seven_axes: bool = False, conoid: bool = False, balance_sc_y: bool = False,
               degrees: bool = True, strict: bool = False, check: bool = False) -> Solution:
         """Static optimisation at one posture, as ``sinew pose --torque/--hand-load``.
 
@@ -312,7 +316,10 @@ class Model:
                 the thorax pressing on the scapula at TS and AI), as ``sinew pose``; otherwise
                 :attr:`axes`.
             seven_axes: the seed's problem, torques about :attr:`axes` only (``--seven-axes``).
-            balance_sc_y: with the girdle balanced, balance SC.y as well (``--balance-sc-y``).
+            conoid: with the girdle balanced, hold the conoid ligament (``--conoid``): its
+                tension, >= 0, balances SC and AC about every axis with the contact.
+            balance_sc_y: with the girdle balanced but no ligament, balance SC.y (the
+                clavicle's protraction) as well (``--balance-sc-y``); by default SC carries it.
             check: raise SolveError unless optimal.
 
         Raises:
@@ -323,7 +330,7 @@ class Model:
                                None if hand_load is None else np.asarray(hand_load, dtype=np.float64),
                                None if hand_moment is None else np.asarray(hand_moment, dtype=np.float64),
                                weights, stability, cost, exponent, None if axes is None else list(axes),
-                               seven_axes, balance_sc_y, check)
+                               seven_axes, balance_sc_y, conoid, check)
         d["evaluation"] = Evaluation(**d["evaluation"])
         return Solution(**d)
 
@@ -351,7 +358,7 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
         hand_load: Optional[TableLike] = None, cost: str = "sum_squares", exponent: Optional[float] = None,
         axes: Optional[Sequence[str]] = None, lengths: bool = False, moment_arms: bool = False,
         reactions: bool = False, angles: str = "deg", threads: int = 0,
-        stability: bool = True, seven_axes: bool = False, balance_sc_y: bool = False,
+        stability: bool = True, seven_axes: bool = False, conoid: bool = False, balance_sc_y: bool = False,
         as_frame: bool = False) -> Union[RunTable, Any]:
     """A whole motion through the engine, as ``sinew run``: the same columns and numbers.
 
@@ -366,8 +373,9 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
         lengths, moment_arms, reactions: also the lines' lengths, moment arms, joint reactions.
         angles: unit of motion tables that do not declare one: "deg" (default) or "rad".
         threads: threads (0: every core); the results do not depend on it.
-        stability, seven_axes, balance_sc_y: as :meth:`Model.solve` (``--no-stability``,
-            ``--seven-axes``, ``--balance-sc-y``); with a hand load the girdle is balanced on the
+        stability, seven_axes, conoid, balance_sc_y: as :meth:`Model.solve`
+            (``--no-stability``, ``--seven-axes``, ``--conoid``, ``--balance-sc-y``); with a hand
+            load the girdle is balanced on the
             thorax contact unless ``seven_axes`` or ``axes`` is given.
         as_frame: return a pandas DataFrame (``attrs["summary"]`` the summary).
 
@@ -397,7 +405,7 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
     torques_spec = None if torques is None else table_spec("torques", torques)
     columns, values, summary = _sinew.run(model._handle, motion_spec, torques_spec, hand_spec, angles, cost,
                                           exponent, None if axes is None else list(axes), lengths, moment_arms,
-                                          reactions, threads, stability, seven_axes, balance_sc_y)
+                                          reactions, threads, stability, seven_axes, balance_sc_y, conoid)
     for c in summary.pop("ignored_torque_columns"):
         warnings.warn(f"torques: column '{c}' is not a constrained axis; ignored", stacklevel=2)
     if as_frame:

@@ -62,6 +62,7 @@ class Solution:
     joint_reactions: Optional[Dict[str, Dict[str, npt.NDArray[np.float64]]]]
     glenoid: Optional[Dict[str, Any]]
     thorax_contact: Optional[List[Dict[str, npt.NDArray[np.float64]]]]
+    conoid: Optional[Dict[str, Any]]
     @property
     def optimal(self) -> bool: ...
 
@@ -97,7 +98,7 @@ class Model:
               hand_load: Optional[Sequence[float]] = ..., hand_moment: Optional[Sequence[float]] = ...,
               weights: Optional[bool] = ..., stability: bool = ..., cost: str = ...,
               exponent: Optional[float] = ..., axes: Optional[Sequence[str]] = ..., seven_axes: bool = ...,
-              balance_sc_y: bool = ..., degrees: bool = ...,
+              conoid: bool = ..., balance_sc_y: bool = ..., degrees: bool = ...,
               strict: bool = ..., check: bool = ...) -> Solution: ...
 
 def load_model(path: Union[str, os.PathLike[str]]) -> Model: ...
@@ -105,5 +106,5 @@ def default_model() -> Model: ...
 def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = ..., hand_load: Optional[TableLike] = ...,
         cost: str = ..., exponent: Optional[float] = ..., axes: Optional[Sequence[str]] = ..., lengths: bool = ...,
         moment_arms: bool = ..., reactions: bool = ..., angles: str = ..., threads: int = ...,
-        stability: bool = ..., seven_axes: bool = ..., balance_sc_y: bool = ...,
+        stability: bool = ..., seven_axes: bool = ..., conoid: bool = ..., balance_sc_y: bool = ...,
         as_frame: bool = ...) -> Union[RunTable, Any]: ...

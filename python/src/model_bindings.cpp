@@ -242,7 +242,7 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
                const std::map<std::string, double>& torques, const py::object& hand_load,
                const py::object& hand_moment, std::optional<bool> weights, bool stability, const std::string& cost,
                std::optional<double> exponent, std::optional<std::vector<std::string>> axes_names, bool seven_axes,
-               bool balance_sc_y, bool check) {
+               bool balance_sc_y, bool conoid, bool check) {
   const std::string call = "solve()";
   const Model& model = *h.model;
   const bool hand_given = !hand_load.is_none() || !hand_moment.is_none();
@@ -265,8 +265,9 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   settings.cost = criterion.cost;
   settings.exponent = criterion.exponent;
   settings.stability = stability;
-  settings.girdle = girdle_balanced(model, seven_axes, axes_names.has_value(), balance_sc_y, false,
-                                    {call, "seven_axes", "axes", "balance_sc_y"});
+  settings.girdle = girdle_balanced(model, seven_axes, axes_names.has_value(), balance_sc_y, conoid, false,
+                                    {call, "seven_axes", "axes", "balance_sc_y", "conoid"});
+  settings.conoid = conoid;
   settings.balance_sc_y = balance_sc_y;
   if (!settings.girdle)
     settings.axes = parse_axes(call, model, axes_names);
@@ -356,6 +357,16 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
     contact = points;
   }
   out["thorax_contact"] = contact;
+  py::object conoid_pull = py::none();
+  if (const ThoraxContact* c = solver.contact(); c && c->conoid.origin_body >= 0) {
+    py::dict d;
+    d["origin"] = to_array(c->conoid.origin);
+    d["insertion"] = to_array(c->conoid.insertion);
+    d["direction"] = to_array(c->conoid.direction);
+    d["tension"] = c->conoid.tension;
+    conoid_pull = d;
+  }
+  out["conoid"] = conoid_pull;
   if (check && s.status != SolveStatus::optimal) {
     std::string message = std::string("the solve is ") + to_string(s.status);
     if (!failing.empty()) {
@@ -435,7 +446,8 @@ void bind_model(py::module_& m) {
            py::arg("torques") = std::map<std::string, double>{}, py::arg("hand_load") = py::none(),
            py::arg("hand_moment") = py::none(), py::arg("weights") = py::none(), py::arg("stability") = true,
            py::arg("cost") = "sum_squares", py::arg("exponent") = py::none(), py::arg("axes") = py::none(),
-           py::arg("seven_axes") = false, py::arg("balance_sc_y") = false, py::arg("check") = false);
+           py::arg("seven_axes") = false, py::arg("balance_sc_y") = false, py::arg("conoid") = false,
+           py::arg("check") = false);
   m.def("load_model", &load, "Loads a YAML or .osim model file (sinew.load_model).", py::arg("path"));
   m.def("default_model", [] { return handle(load_default_model()); }, "The built-in default model.");
 }

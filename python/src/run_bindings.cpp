@@ -57,7 +57,8 @@ Table table_of(const std::string& field, const py::object& spec) {
 py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::object& torques_spec,
               const py::object& hand_spec, const std::string& angles, const std::string& cost,
               std::optional<double> exponent, std::optional<std::vector<std::string>> axes, bool lengths,
-              bool moment_arms, bool reactions, int threads, bool stability, bool seven_axes, bool balance_sc_y) {
+              bool moment_arms, bool reactions, int threads, bool stability, bool seven_axes, bool balance_sc_y,
+              bool conoid) {
   const std::string call = "run()";
   const Model& model = *h.model;
   // The checks of `sinew run` (cli/run_command.cpp), in its order.
@@ -78,8 +79,8 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
     throw InputError(call, 0, "hand_load", "the model " + model.source_file + " has no hand (hand: {body, point}) for the load to act on");
   if (threads < 0) throw InputError(call, 0, "threads", "must be 0 (every core) or more");
   // The girdle in equilibrium, as `sinew run`.
-  const bool girdle = girdle_balanced(model, seven_axes, axes.has_value(), balance_sc_y, !torques_spec.is_none(),
-                                      {call, "seven_axes", "axes", "balance_sc_y"});
+  const bool girdle = girdle_balanced(model, seven_axes, axes.has_value(), balance_sc_y, conoid, !torques_spec.is_none(),
+                                      {call, "seven_axes", "axes", "balance_sc_y", "conoid"});
 
   const Table motion_table = table_of("motion", motion_spec);
   const Motion motion =
@@ -109,7 +110,8 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
   settings.reactions = reactions;
   settings.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   settings.girdle = girdle;
-  settings.balance_clavicle_axial = balance_sc_y;
+  settings.conoid = conoid;
+  settings.balance_sc_y = balance_sc_y;
   settings.stability = stability;
   std::vector<std::string> columns{"time"};
   for (const std::string& c : make_run_layout(model, settings, loads).columns) columns.push_back(c);
@@ -147,7 +149,8 @@ void bind_run(py::module_& m) {
         py::arg("hand_load") = py::none(), py::arg("angles") = "deg", py::arg("cost") = "sum_squares",
         py::arg("exponent") = py::none(), py::arg("axes") = py::none(), py::arg("lengths") = false,
         py::arg("moment_arms") = false, py::arg("reactions") = false, py::arg("threads") = 0,
-        py::arg("stability") = true, py::arg("seven_axes") = false, py::arg("balance_sc_y") = false);
+        py::arg("stability") = true, py::arg("seven_axes") = false, py::arg("balance_sc_y") = false,
+        py::arg("conoid") = false);
 }
 
 }  // namespace sinew::python

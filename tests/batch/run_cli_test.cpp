@@ -77,6 +77,7 @@ TEST_F(RunCli, ExamplesRun) {
   ASSERT_GE(ts, 0);
   ASSERT_GE(ai, 0);
   EXPECT_LT(t.column_index("SC.y.torque"), 0) << "SC.y is left to the joint";
+  EXPECT_LT(t.column_index("conoid.tension"), 0);
   EXPECT_GE(t.column_index("AC.x.torque"), 0);
   double pushed = 0.0;
   for (int f = 0; f < t.rows(); ++f) {
@@ -89,6 +90,17 @@ TEST_F(RunCli, ExamplesRun) {
   EXPECT_EQ(cli("run --motion " + kExamples + "arm_raise.mot --hand-load " + kExamples + "arm_raise_hand_load.csv --out " +
                 (dir / "seed.sto").string() + " --seven-axes").status, 0);
   EXPECT_LT(read_table((dir / "seed.sto").string()).column_index("thorax_contact.TS"), 0);
+  // With the ligament SC and AC are balanced about every axis, and its tension is a column.
+  const CliRun held = cli("run --motion " + kExamples + "arm_raise.mot --hand-load " + kExamples +
+                          "arm_raise_hand_load.csv --out " + (dir / "conoid.sto").string() + " --conoid");
+  ASSERT_EQ(held.status, 0) << held.output;
+  const Table c = read_table((dir / "conoid.sto").string());
+  const int tension = c.column_index("conoid.tension");
+  ASSERT_GE(tension, 0);
+  for (int f = 0; f < c.rows(); ++f) {
+    EXPECT_EQ(c.at(f, 0), 0.0) << "status at row " << f << " with --conoid";
+    EXPECT_GE(c.at(f, tension), -1e-6);  // N: >= 0 to the solver's tolerance
+  }
   EXPECT_EQ(cli("run --motion " + kExamples + "arm_raise.mot --torques " + kExamples + "arm_raise_torques.sto --out " +
                 (dir / "x.sto").string() + " --seven-axes").status, 1);
 }

@@ -146,7 +146,8 @@ TEST(RunMotion, HandLoadGivesTheStaticTorques) {
   RunSettings settings;
   settings.threads = 2;
   TableHeader header;
-  header.columns = make_run_layout(model, settings, loads).columns;
+  const RunLayout layout = make_run_layout(model, settings, loads);
+  header.columns = layout.columns;
   std::string text = format_header(TableFormat::csv, header);
   run_motion(model, motion, loads, settings, TableFormat::csv, [&](const std::string& rows, long) { text += rows; });
   const Table out = parse_table(text, "o", TableFormat::csv);
@@ -157,7 +158,7 @@ TEST(RunMotion, HandLoadGivesTheStaticTorques) {
     evaluate_frame(model, motion, f, d);
     const double* h = hand.frame(f);
     static_torques(model, d, HandLoad{Vec3(h[0], h[1], h[2]), Vec3(h[3], h[4], h[5])}, true, tau);
-    for (const int q : loads.axes)
+    for (const int q : layout.axes)  // the girdle's rows and the arm's, as asked
       EXPECT_NEAR(out.at(f, out.column_index(model.coordinates[q].name + ".torque")), tau[q], kTorqueTolerance)
           << model.coordinates[q].name << " frame " << f;
   }

@@ -118,6 +118,7 @@ void run_block(const Model& model, const Motion& motion, const RunLoads& loads, 
       const ThoraxContact* contact = status == FrameStatus::optimal ? thorax_contact(w.so, *solution) : nullptr;
       if (layout.contact)
         for (int k = 0; k < 2; ++k) row[c++] = contact ? contact->forces[k].norm() : 0.0;
+      if (layout.conoid) row[c++] = contact ? contact->conoid.tension : 0.0;
       if (layout.reactions) {
         // The reactions of the written tensions against the loads the torques came from: the
         // hand load and the weights with a hand load, nothing else with torques from a file.
@@ -187,12 +188,14 @@ RunLayout make_run_layout(const Model& model, const RunSettings& settings, const
     const StaticOptimisation so = make_run_optimisation(model, settings, loads);
     layout.axes = so.axes;
     layout.contact = so.girdle;
+    layout.conoid = so.girdle && so.girdle_equilibrium->conoid;
     for (const int q : layout.axes) layout.columns.push_back(model.coordinates[q].name + ".torque");
     for (const auto& l : model.lines) layout.columns.push_back(l.name + ".activation");
     for (const auto& l : model.lines) layout.columns.push_back(l.name + ".force");
     for (const int q : layout.axes) layout.columns.push_back(model.coordinates[q].name + ".failing");
     if (layout.contact)
       for (const char* point : {"TS", "AI"}) layout.columns.push_back(std::string("thorax_contact.") + point);
+    if (layout.conoid) layout.columns.push_back("conoid.tension");
     layout.reactions = settings.reactions;
     if (layout.reactions) {
       for (const Joint& j : model.joints)
@@ -222,7 +225,8 @@ StaticOptimisation make_run_optimisation(const Model& model, const RunSettings& 
   o.cost = settings.cost;
   o.exponent = settings.exponent;
   o.girdle = settings.girdle && !loads.torques;
-  o.balance_clavicle_axial = settings.balance_clavicle_axial;
+  o.conoid = settings.conoid;
+  o.balance_sc_y = settings.balance_sc_y;
   o.stability = settings.stability;
   if (!(o.girdle && has_girdle_equilibrium(model))) o.axes = loads.torques ? loads.torques->axes : loads.axes;
   Data probe = make_data(model);

@@ -47,9 +47,11 @@ struct RunSettings {
   double exponent = 2.0;          // p of sum_power, n of stress
   // As `sinew pose` (optimisation/static_optimisation.hpp), where the model and the criterion
   // allow: the girdle in equilibrium with the thorax contact (with a hand load; torques from a
-  // file keep their own axes), SC.y balanced too if asked, glenohumeral stability.
+  // file keep their own axes), the conoid ligament held if asked (without it SC.y balanced too
+  // if asked), glenohumeral stability.
   bool girdle = true;
-  bool balance_clavicle_axial = false;
+  bool conoid = false;                  // the conoid ligament held (the model has it)
+  bool balance_sc_y = false;
   bool stability = true;
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. by SIGINT) to stop early
 };
@@ -70,6 +72,7 @@ struct RunLayout {
   std::vector<int> solved;                       // coordinates solved per frame (AC), rad
   std::vector<int> axes;                         // constrained axes: requested torque columns
   bool contact = false;                          // thorax-contact columns (the girdle in equilibrium)
+  bool conoid = false;                           // the conoid's tension column (the ligament held)
   std::vector<std::pair<int, int>> moment_arms;  // (coordinate, line) of each moment-arm column
   bool reactions = false;                        // joint-reaction columns (settings.reactions with loads)
 };

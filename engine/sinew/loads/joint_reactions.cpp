@@ -51,6 +51,11 @@ void compute_joint_reactions(const Model& model, const Data& data, const Eigen::
   }
   if (contact && contact->body >= 0)
     for (int k = 0; k < 2; ++k) apply(contact->body, contact->points[k], contact->forces[k]);
+  if (contact && contact->conoid.origin_body >= 0) {
+    const LigamentPull& l = contact->conoid;
+    apply(l.insertion_body, l.insertion, l.tension * l.direction);
+    apply(l.origin_body, l.origin, -l.tension * l.direction);
+  }
 
   // Each body's subtree: bodies are ordered parent first, so a backward sweep adds every
   // subtree into its parent after the subtree itself is complete.

@@ -34,14 +34,27 @@
 
 namespace sinew {
 
-// The thorax's push on the scapula at the two guide points (TS, AI): world points and forces
-// (N, along the thorax's outward normal). body < 0: none.
+// A ligament's pull between two bodies: its tension pulls the insertion's body towards the
+// origin and the origin's body towards the insertion. World points. origin_body < 0: none.
+struct LigamentPull {
+  int origin_body = -1;                  // the clavicle, for the conoid
+  int insertion_body = -1;               // the scapula
+  Vec3 origin = Vec3::Zero();
+  Vec3 insertion = Vec3::Zero();
+  Vec3 direction = Vec3::Zero();         // unit, from the insertion towards the origin
+  double tension = 0.0;                  // N
+};
+
+// What holds the scapula besides its joint: the thorax's push at the two guide points (TS, AI;
+// world points and forces, N, along the thorax's outward normal) and, where the girdle holds
+// it, the conoid ligament (conoid.origin_body < 0: not held). body < 0: none.
 struct ThoraxContact {
   int body = -1;                         // the scapula
   int thorax = -1;                       // the body that pushes (the thorax ellipsoid's)
   std::array<Vec3, 2> points{Vec3::Zero(), Vec3::Zero()};
   std::array<Vec3, 2> normals{Vec3::Zero(), Vec3::Zero()};  // unit, out of the thorax
   std::array<Vec3, 2> forces{Vec3::Zero(), Vec3::Zero()};   // N, on the scapula
+  LigamentPull conoid;
 };
 
 struct JointReaction {
@@ -82,8 +95,9 @@ JointReactions make_joint_reactions(const Model& model);
 
 // The reactions at every joint for the evaluated posture in `data` (forward kinematics and
 // wrapped lines), line tensions `tensions` [n_lines] (N, e.g. activation × F_max), the hand
-// load, the segment weights if `weights`, and the thorax's push on the scapula if `contact`
-// (its reaction on the thorax is left out, as every load on the root is). Also the glenoid load
+// load, the segment weights if `weights`, and the thorax's push on the scapula and the
+// conoid's pull on the scapula and the clavicle if `contact` (the push's reaction on the
+// thorax is left out, as every load on the root is). Also the glenoid load
 // when the model has one. Allocation-free.
 void compute_joint_reactions(const Model& model, const Data& data, const Eigen::Ref<const Eigen::VectorXd>& tensions,
                              const HandLoad& hand, bool weights, JointReactions& out,

@@ -485,7 +485,7 @@ class Loader {
   void read_scapulothoracic() {
     const YAML::Node n = root_["scapulothoracic"];
     const std::string field = "scapulothoracic";
-    r_.allow_only(n, {"joint", "scapula", "humerus", "thorax", "guide_points", "rhythm"}, field);
+    r_.allow_only(n, {"joint", "scapula", "humerus", "thorax", "guide_points", "rhythm", "conoid"}, field);
     Scapulothoracic& s = m_.scapulothoracic;
     s.enabled = true;
     const YAML::Node joint = r_.require(n, "joint", field);
@@ -523,6 +523,15 @@ class Loader {
       if (rh["elevation"])
         s.rhythm.elevation = r_.number(rh["elevation"], field + ".rhythm.elevation", 1.0, limits::kRhythmRatio);
       if (rh["plane"]) s.rhythm.plane = r_.number(rh["plane"], field + ".rhythm.plane", 1.0, limits::kRhythmRatio);
+    }
+    if (n["conoid"]) {
+      const YAML::Node c = n["conoid"];
+      const std::string cf = field + ".conoid";
+      r_.allow_only(c, {"origin", "insertion"}, cf);
+      s.conoid.enabled = true;
+      s.conoid.origin_body = m_.joints[s.joint].parent;
+      s.conoid.origin = r_.vec3(r_.require(c, "origin", cf), cf + ".origin", u_.length, limits::kPosition);
+      s.conoid.insertion = r_.vec3(r_.require(c, "insertion", cf), cf + ".insertion", u_.length, limits::kPosition);
     }
     const Joint& j = m_.joints[s.joint];
     for (int k = 0; k < j.coordinate_count; ++k) {

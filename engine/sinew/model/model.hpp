@@ -117,6 +117,16 @@ struct ScapularRhythm {
   bool regression = false;         // the regression form
 };
 
+// A ligament from the body the scapula hangs from (the clavicle) to the scapula, held in the
+// girdle's equilibrium as a tension of unknown size >= 0 along the line between its two ends
+// (loads/girdle_equilibrium.hpp): only its line of action enters, no rest length or stiffness.
+struct GirdleLigament {
+  bool enabled = false;
+  int origin_body = -1;            // the parent body of Scapulothoracic::joint (the clavicle)
+  Vec3 origin = Vec3::Zero();      // m, origin body frame
+  Vec3 insertion = Vec3::Zero();   // m, scapula frame
+};
+
 struct Scapulothoracic {
   bool enabled = false;
   int joint = -1;                  // the joint whose angles are solved (AC)
@@ -125,6 +135,7 @@ struct Scapulothoracic {
   Ellipsoid thorax;
   Vec3 guide_points[2] = {Vec3::Zero(), Vec3::Zero()};  // m, scapula frame (TS, AI)
   ScapularRhythm rhythm;
+  GirdleLigament conoid;           // the conoid ligament, clavicle to coracoid
 };
 
 // The glenoid fossa, for judging the direction of the glenohumeral reaction

@@ -24,7 +24,8 @@ StaticOptimisationSettings static_settings(const PostureSolveOptions& options) {
   s.exponent = options.exponent;
   s.axes = options.axes;
   s.girdle = options.girdle;
-  s.balance_clavicle_axial = options.balance_sc_y;
+  s.conoid = options.conoid;
+  s.balance_sc_y = options.balance_sc_y;
   s.stability = options.stability;
   return s;
 }
@@ -40,7 +41,8 @@ PostureSolver::PostureSolver(const Model& model, const Data& data, const Posture
       torques_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()))) {}
 
 bool PostureSolver::accepts_torque(int c) const {
-  const bool pivot = so_.girdle && (c == so_.girdle_equilibrium->pivot[0] || c == so_.girdle_equilibrium->pivot[1]);
+  const GirdleEquilibrium* g = so_.girdle ? &*so_.girdle_equilibrium : nullptr;
+  const bool pivot = g && std::find(g->pivot.begin(), g->pivot.begin() + g->supports, c) != g->pivot.begin() + g->supports;
   return pivot || std::find(so_.axes.begin(), so_.axes.end(), c) != so_.axes.end();
 }
 

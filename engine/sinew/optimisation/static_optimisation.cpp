@@ -9,8 +9,8 @@
 
 namespace sinew {
 
-bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool torque_series,
-                     const GirdleOptionNames& names) {
+bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool conoid,
+                     bool torque_series, const GirdleOptionNames& names) {
   if (seven_axes && axes_given)
     throw InputError(names.source, 0, names.seven_axes,
                      "names the seed's axes, and " + names.axes + " names others: give one of them");
@@ -18,19 +18,26 @@ bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool 
     throw InputError(names.source, 0, names.seven_axes, "the model " + model.source_file +
                      " has no scapulothoracic contact, so there is no girdle equilibrium to leave out");
   const bool balanced = has_girdle_equilibrium(model) && !seven_axes && !axes_given;
+  const std::string leaves_out =
+      seven_axes ? names.seven_axes : axes_given ? names.axes : std::string("this model");
   if (balance_sc_y && !balanced)
-    throw InputError(names.source, 0, names.balance_sc_y, "balances SC.y within the girdle's equilibrium, which " +
-                     (seven_axes ? names.seven_axes : axes_given ? names.axes : std::string("this model")) +
-                     " leaves out");
-  if (torque_series && (seven_axes || balance_sc_y))
-    throw InputError(names.source, 0, seven_axes ? names.seven_axes : names.balance_sc_y,
+    throw InputError(names.source, 0, names.balance_sc_y,
+                     "balances SC.y within the girdle's equilibrium, which " + leaves_out + " leaves out");
+  if (conoid && !balanced)
+    throw InputError(names.source, 0, names.conoid,
+                     "holds the conoid ligament within the girdle's equilibrium, which " + leaves_out + " leaves out");
+  if (conoid && !model.scapulothoracic.conoid.enabled)
+    throw InputError(names.source, 0, names.conoid,
+                     "the model " + model.source_file + " has no conoid ligament (scapulothoracic.conoid) to hold");
+  if (torque_series && (seven_axes || balance_sc_y || conoid))
+    throw InputError(names.source, 0, seven_axes ? names.seven_axes : balance_sc_y ? names.balance_sc_y : names.conoid,
                      "torques from a file are solved about their own axes; the girdle's equilibrium is for a hand load");
   return balanced;
 }
 
 namespace {
-int rows_of(bool girdle, bool stability, const Model& model) {
-  return (girdle ? girdle_contact_rows : 0) + (stability ? glenoid_stability_rows(model) : 0);
+int rows_of(const std::optional<GirdleEquilibrium>& girdle, bool stability, const Model& model) {
+  return (girdle ? girdle->supports : 0) + (stability ? glenoid_stability_rows(model) : 0);
 }
 
 // The solver sized for the problem's axes and rows (a helper so that the member initialises in order).
@@ -45,11 +52,19 @@ StaticOptimisation make_static_optimisation(const Model& model, const Data& data
   const bool girdle = settings.girdle && has_girdle_equilibrium(model) && settings.axes.empty();
   const bool stability = settings.stability && model.glenoid.enabled;
   std::optional<GirdleEquilibrium> equilibrium;
-  if (girdle) equilibrium = make_girdle_equilibrium(model, data, 0, settings.balance_clavicle_axial);
+  if (girdle) {
+    // Without the ligament SC.y stays free unless asked, as in the seed's problem: the seed's
+    // clavicle frame has y along the clavicle, so the seed freed the axial rotation; in these
+    // frames that is SC.x, and SC.y the protraction (loads/girdle_equilibrium.hpp says why the
+    // default is kept).
+    const bool conoid = settings.conoid && model.scapulothoracic.conoid.enabled;
+    const int free = conoid || settings.balance_sc_y ? -1 : model.coordinate_index("SC.y");
+    equilibrium = make_girdle_equilibrium(model, data, 0, free, conoid);
+  }
   std::vector<int> axes = girdle                  ? equilibrium->axes
                           : settings.axes.empty() ? default_constrained_axes(model)
                                                   : settings.axes;
-  const int rows = rows_of(girdle, stability, model);
+  const int rows = rows_of(equilibrium, stability, model);
   StaticOptimisation so{girdle, stability, axes,
                         std::move(equilibrium), std::nullopt, ActivationProblem{}, sized_solver(model, axes, rows),
                         Eigen::VectorXd::Zero(static_cast<Eigen::Index>(axes.size())),
@@ -61,10 +76,21 @@ StaticOptimisation make_static_optimisation(const Model& model, const Data& data
   so.problem.exponent = settings.exponent;
   so.problem.inequality_matrix = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(model.lines.size()));
   so.problem.inequality_bounds = Eigen::VectorXd::Zero(rows);
-  if (stability) so.glenoid_stability = make_glenoid_stability(model, n_axes, girdle ? girdle_contact_rows : 0);
+  if (stability)
+    so.glenoid_stability = make_glenoid_stability(model, n_axes, girdle ? so.girdle_equilibrium->supports : 0);
   so.indeterminate.status = SolveStatus::not_converged;
   return so;
 }
+
+namespace {
+// "AC.z, AC.y and AC.x": the girdle's pivots.
+std::string pivot_names(const Model& model, const GirdleEquilibrium& g) {
+  std::string out;
+  for (int k = 0; k < g.supports; ++k)
+    out += (k == 0 ? "" : k + 1 == g.supports ? " and " : ", ") + model.coordinates[g.pivot[static_cast<size_t>(k)]].name;
+  return out;
+}
+}  // namespace
 
 const ActivationSolution& solve_static_optimisation(const Model& model, const Data& data,
                                                     const Eigen::VectorXd& torques, const HandLoad& hand,
@@ -73,12 +99,12 @@ const ActivationSolution& solve_static_optimisation(const Model& model, const Da
   if (so.girdle) {
     GirdleEquilibrium& g = *so.girdle_equilibrium;
     if (!fill_girdle_equilibrium(model, data, torques, g, so.problem)) {
-      char text[240];
+      char text[280];
       std::snprintf(text, sizeof text,
-                    "the thorax contact forces are not determined at this posture: the %s and %s balance sees "
+                    "the thorax contact forces%s are not determined at this posture: the %s balance sees "
                     "them through a matrix of conditioning %.2g (below %.0e); --seven-axes solves without them",
-                    model.coordinates[g.pivot[0]].name.c_str(), model.coordinates[g.pivot[1]].name.c_str(),
-                    g.conditioning, kGirdlePivotConditioning);
+                    g.conoid ? " and the conoid's tension" : "", pivot_names(model, g).c_str(), g.conditioning,
+                    kGirdlePivotConditioning);
       so.indeterminate.reason = text;
       so.requested = so.problem.torques;
       return so.indeterminate;
@@ -92,7 +118,7 @@ const ActivationSolution& solve_static_optimisation(const Model& model, const Da
 
 const ThoraxContact* thorax_contact(StaticOptimisation& so, const ActivationSolution& solution) {
   if (!so.girdle || solution.status != SolveStatus::optimal) return nullptr;
-  thorax_contact_forces(*so.girdle_equilibrium, solution.activations);
+  girdle_supports(*so.girdle_equilibrium, solution.activations);
   return &so.girdle_equilibrium->contact;
 }
 
@@ -116,16 +142,16 @@ std::string dislocation(const Model& model, StaticOptimisation& so) {
   return text;
 }
 
-// Whether the torques are out of reach with the thorax contact compressive alone (the contact
-// rows of G; the stability rows left out).
-bool lifts_off(StaticOptimisation& so) {
-  const Eigen::Index rows = so.problem.inequality_matrix.rows();
+// Whether the torques are out of reach with the first `rows` of G alone (the girdle's supports
+// come first: the contact rows, then the ligament's; the stability rows follow).
+bool out_of_reach_with(StaticOptimisation& so, int rows) {
+  const Eigen::Index all = so.problem.inequality_matrix.rows();
   so.contact_only = so.problem;
-  so.contact_only.inequality_matrix.bottomRows(rows - girdle_contact_rows).setZero();
-  so.contact_only.inequality_bounds.tail(rows - girdle_contact_rows).setOnes();
+  so.contact_only.inequality_matrix.bottomRows(all - rows).setZero();
+  so.contact_only.inequality_bounds.tail(all - rows).setOnes();
   if (!so.contact_only_solver)
     so.contact_only_solver.emplace(static_cast<int>(so.axes.size()), static_cast<int>(so.problem.max_force.size()),
-                                   static_cast<int>(rows));
+                                   static_cast<int>(all));
   const ActivationSolution& s = so.contact_only_solver->solve(so.contact_only);
   return s.status == SolveStatus::infeasible && s.inequalities_unmet;
 }
@@ -133,9 +159,16 @@ bool lifts_off(StaticOptimisation& so) {
 
 std::string inequality_cause(const Model& model, StaticOptimisation& so, const ActivationSolution& solution) {
   if (solution.status != SolveStatus::infeasible || !solution.inequalities_unmet) return "";
-  if (so.girdle && (!so.stability || lifts_off(so)))
-    return "the scapula would lift off the thorax: no activations that meet the torques keep both guide points "
-           "(TS, AI) pressed on it";
+  if (so.girdle) {
+    const GirdleEquilibrium& g = *so.girdle_equilibrium;
+    const bool supports_alone = !so.stability && !g.conoid;
+    if (supports_alone || out_of_reach_with(so, kGirdleContactSupports))
+      return "the scapula would lift off the thorax: no activations that meet the torques keep both guide points "
+             "(TS, AI) pressed on it";
+    if (g.conoid && (!so.stability || out_of_reach_with(so, g.supports)))
+      return "the conoid ligament would have to push: the activations that meet the torques with the scapula "
+             "pressed on the thorax need a compressive force between the clavicle and the coracoid";
+  }
   if (so.stability) return dislocation(model, so);
   return "the torques are within reach, but not with the inequalities";
 }
@@ -143,11 +176,12 @@ std::string inequality_cause(const Model& model, StaticOptimisation& so, const A
 std::string describe_girdle(const Model& model, const StaticOptimisation& so) {
   if (!so.girdle) return "";
   const GirdleEquilibrium& g = *so.girdle_equilibrium;
-  const bool sc_y = std::find(g.axes.begin(), g.axes.end(), model.coordinate_index("SC.y")) != g.axes.end();
-  return std::string("girdle in equilibrium: ") + (sc_y ? "SC" : "SC (but about SC.y, which the joint carries)") +
-         " and AC balanced about every axis, the thorax pressing on the scapula at TS and AI (their forces from the " +
-         model.coordinates[g.pivot[0]].name + " and " + model.coordinates[g.pivot[1]].name +
-         " balance); --seven-axes for the seed's problem";
+  const std::string free =
+      g.free_coordinate < 0 ? "SC" : "SC (but about " + model.coordinates[g.free_coordinate].name + ", which the joint carries)";
+  return "girdle in equilibrium: " + free +
+         " and AC balanced about every axis, the thorax pressing on the scapula at TS and AI" +
+         (g.conoid ? " and the conoid ligament pulling it to the clavicle" : "") + " (their forces from the " +
+         pivot_names(model, g) + " balance); --seven-axes for the seed's problem";
 }
 
 std::string describe_stability(const Model& model, const StaticOptimisation& so) {

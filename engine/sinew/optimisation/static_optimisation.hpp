@@ -32,24 +32,28 @@ struct StaticOptimisationSettings {
   std::vector<int> axes;                // explicit constrained axes (no girdle equilibrium then);
                                         // empty: the girdle's rows, or the seed's axes
   bool girdle = true;                   // the girdle in equilibrium, where the model has the contact
-  bool balance_clavicle_axial = false;  // with it, SC.y balanced too
+  bool conoid = false;                  // with it, the conoid ligament's tension a support, where the
+                                        // model has the ligament: SC and AC then balanced about every axis
+  bool balance_sc_y = false;            // with it but without the ligament, SC.y (the clavicle's
+                                        // protraction, which the seed's problem leaves free) balanced too
   bool stability = true;                // glenohumeral stability, where the model has a glenoid
 };
 
 // How a client names the girdle's options in its messages (the command line: "--seven-axes",
-// "--axes", "--balance-sc-y"; Python: "seven_axes", ...), and where they came from.
+// "--axes", "--balance-sc-y", "--conoid"; Python: "seven_axes", ...), and where they came from.
 struct GirdleOptionNames {
   std::string source;  // InputError's file ("" for the command line, "solve()" ...)
-  std::string seven_axes, axes, balance_sc_y;
+  std::string seven_axes, axes, balance_sc_y, conoid;
 };
 
 // Whether the girdle is balanced for these options on this model: where it has the contact,
 // unless the seed's axes or other axes are asked for. Throws InputError naming the option when
 // the options contradict each other (seven axes and axes), change nothing (seven axes on a model
-// without the contact; SC.y without the girdle), or meet torques from a file, which keep their
-// own axes (`torque_series`).
-bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool torque_series,
-                     const GirdleOptionNames& names);
+// without the contact; SC.y or the conoid without the girdle; the
+// conoid on a model without one), or meet torques from a file, which keep their own axes
+// (`torque_series`).
+bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool conoid,
+                     bool torque_series, const GirdleOptionNames& names);
 
 struct StaticOptimisation {
   // What is applied: the settings, as far as the model and the criterion allow.
@@ -83,13 +87,14 @@ const ActivationSolution& solve_static_optimisation(const Model& model, const Da
                                                     const Eigen::VectorXd& torques, const HandLoad& hand,
                                                     bool weights, StaticOptimisation& so);
 
-// After an optimal solve with the girdle in equilibrium: the contact forces (written into
-// so.girdle_equilibrium->contact), for compute_joint_reactions. Null otherwise.
+// After an optimal solve with the girdle in equilibrium: the contact forces and the conoid's
+// tension (written into so.girdle_equilibrium->contact), for compute_joint_reactions. Null otherwise.
 const ThoraxContact* thorax_contact(StaticOptimisation& so, const ActivationSolution& solution);
 
 // Why an infeasible solve with the torques in reach failed (solution.inequalities_unmet):
-// "the scapula would lift off the thorax: ..." or "the humerus would dislocate: ...". Solves
-// the contact rows alone once (not allocation-free).
+// "the scapula would lift off the thorax: ...", "the conoid ligament would have to push: ..." or
+// "the humerus would dislocate: ...". Solves the contact rows alone once, and with the
+// ligament's row (not allocation-free).
 std::string inequality_cause(const Model& model, StaticOptimisation& so, const ActivationSolution& solution);
 
 // One line on how the girdle and the glenohumeral joint entered the solve, or "" where they
