@@ -47,11 +47,12 @@ const Frames& frames() {
   return f;
 }
 
-void warm_solve(benchmark::State& state, bool stability, bool girdle) {
+void warm_solve(benchmark::State& state, bool stability, bool girdle, bool conoid = false) {
   const Frames& in = frames();
   StaticOptimisationSettings settings;
   settings.stability = stability;
   settings.girdle = girdle;
+  settings.conoid = conoid;
   StaticOptimisation so = make_static_optimisation(in.model, in.data[0], settings);
   int f = 0;
   long solves = 0, optimal = 0, iterations = 0;
@@ -75,6 +76,8 @@ void BM_WarmSevenAxesStability(benchmark::State& state) { warm_solve(state, true
 BENCHMARK(BM_WarmSevenAxesStability)->Unit(benchmark::kMicrosecond);
 void BM_WarmGirdleStability(benchmark::State& state) { warm_solve(state, true, true); }
 BENCHMARK(BM_WarmGirdleStability)->Unit(benchmark::kMicrosecond);
+void BM_WarmGirdleConoidStability(benchmark::State& state) { warm_solve(state, true, true, true); }
+BENCHMARK(BM_WarmGirdleConoidStability)->Unit(benchmark::kMicrosecond);
 
 void ranges(benchmark::State& state, bool constrained) {
   const Frames& in = frames();

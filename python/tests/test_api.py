@@ -117,6 +117,12 @@ def test_solve_types(model):
     assert [set(c) for c in s.thorax_contact] == [{"position", "normal", "force"}] * 2
     # The thorax pushes: each contact force points along its outward normal.
     assert all(c["force"] @ c["normal"] >= 0 for c in s.thorax_contact)
+    assert s.conoid is None  # the ligament only when asked
+    held = model.solve({"GH.z": 30.0}, hand_load=(0, -20, 0), conoid=True)
+    assert held.optimal and set(held.conoid) == {"origin", "insertion", "direction", "tension"}
+    assert held.conoid["tension"] >= -1e-9 and abs(np.linalg.norm(held.conoid["direction"]) - 1) < 1e-12
+    # With the ligament SC carries no moment about any axis.
+    assert np.abs(held.joint_reactions["SC"]["moment"]).max() < 1e-6
     assert s.ranges.shape == (na, 2) and (s.ranges[:, 0] <= s.ranges[:, 1]).all()
     assert s.requested.shape == (na,) and s.nearest is None and s.failing_axes == []
     assert ((s.activations >= 0) & (s.activations <= 1)).all()
