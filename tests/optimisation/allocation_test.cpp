@@ -8,7 +8,10 @@
 
 #include "reference_solvers.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
+#include "sinew/evaluate.hpp"
+#include "sinew/model/load_model.hpp"
 #include "sinew/optimisation/feasible_range.hpp"
+#include "sinew/optimisation/static_optimisation.hpp"
 
 #ifndef __SANITIZE_ADDRESS__
 namespace {
@@ -85,6 +88,39 @@ TEST(Allocation, HotPathAllocatesNothing) {
   const Eigen::VectorXd temporary = r.A.transpose() * r.tau;
   counting = false;
   EXPECT_GT(allocations, 0);
+#endif
+}
+
+TEST(Allocation, GirdleSolveAllocatesNothing) {
+  // The whole static optimisation of a hand load with the girdle in equilibrium, the conoid
+  // ligament held and stability on: filling the rows, the eliminated supports, the solve and the
+  // support forces, warm, at a second posture.
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "ASan owns malloc; the count is taken in the plain build";
+#else
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  evaluate(model, data);
+  StaticOptimisationSettings settings;
+  settings.conoid = true;
+  StaticOptimisation so = make_static_optimisation(model, data, settings);
+  ASSERT_TRUE(so.girdle && so.girdle_equilibrium->conoid);
+  HandLoad hand;
+  hand.force = Vec3(0.0, -23.5, 0.0);
+  Eigen::VectorXd tau(static_cast<Eigen::Index>(model.coordinates.size()));
+  static_torques(model, data, hand, true, tau);
+  ASSERT_EQ(solve_static_optimisation(model, data, tau, hand, true, so).status, SolveStatus::optimal);
+  data.q[model.coordinate_index("GH.z")] = 0.3;
+  evaluate(model, data);
+  static_torques(model, data, hand, true, tau);
+  counting = true;
+  allocations = 0;
+  const ActivationSolution& s = solve_static_optimisation(model, data, tau, hand, true, so);
+  const ThoraxContact* contact = thorax_contact(so, s);
+  counting = false;
+  EXPECT_EQ(s.status, SolveStatus::optimal);
+  EXPECT_NE(contact, nullptr);
+  EXPECT_EQ(allocations, 0);
 #endif
 }
 
