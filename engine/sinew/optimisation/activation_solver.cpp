@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "sinew/optimisation/scaling.hpp"
 
@@ -34,6 +35,14 @@ constexpr double continuation_ratio = 1.2;
 // continuation) floor each muscle's curvature by its own multiplier scale
 // (PrimalNewton::own_scale_floor; docs/optimisation.md, Limits).
 constexpr double own_scale_floor = 1.0;
+// Rows whose weight |ν_j| max_i |A_ji| / κ_i is at most this fraction of the largest row's hold
+// the block that solve_by_blocks solves apart.
+constexpr double block_weight = 1e-10;
+// The first, coarse solve of solve_by_blocks judges each muscle's stationarity relative to at
+// least this fraction of the largest muscle's terms (PrimalNewton::stationarity_floor): above
+// block_weight, so that a muscle left out of the block but whose terms are small (down to
+// block_weight of the largest) is still resolved to the face tolerance times 100 at its own scale.
+constexpr double block_stationarity = 1e-8;
 
 double weight(const ActivationProblem& problem, Eigen::Index i) {
   return problem.weights.size() ? problem.weights[i] : 1.0;
@@ -160,6 +169,7 @@ ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
       shrunk_stacked_b_(axes + inequalities),
       feasibility_lp_(axes + inequalities, muscles + inequalities),
       feasibility_c_(Eigen::VectorXd::Zero(muscles + inequalities)) {
+  block_rows_.resize(axes);
   stable_newton_.set_equality_rows(axes);
   stable_newton_.torque_units = &stacked_units_;
   solution_.inequality_multipliers = Eigen::VectorXd::Zero(inequalities);
@@ -332,7 +342,8 @@ bool ActivationSolver::solve_primal(const ActivationProblem& problem, double p, 
   y_ /= beta;
   shrunk_b_ = b_ / beta;
   shrunk_h_ = h_ / beta;
-  primal_.solve(*matrix_, shrunk_b_, p, shrunk_h_, y_, mu_);
+  last_primal_ = primal_.solve(*matrix_, shrunk_b_, p, shrunk_h_, y_, mu_);
+  last_primal_beta_ = beta;
   solution_.iterations += primal_.iterations();
   solution_.activations = (beta * y_).cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
   nu_ = row_.cwiseProduct(mu_) / beta;  // ν of Σ (κ a / β)^p
@@ -414,6 +425,7 @@ void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p,
       if (solve_by_continuation(problem, p, log_scale)) return;
     }
   }
+  if (beyond && solve_by_blocks(problem, p, log_scale)) return;
   char why[220];
   std::snprintf(why, sizeof why,
                 "the barrier method %s after %d Newton steps, then the active-set finish and the continuation "
@@ -445,6 +457,104 @@ bool ActivationSolver::solve_by_continuation(const ActivationProblem& problem, d
     if (status != PrimalStatus::converged) return false;
   }
   return solve_primal(problem, p, log_scale);
+}
+
+bool ActivationSolver::solve_by_blocks(const ActivationProblem& problem, double p, double log_scale) {
+  // Muscles acting only about axes whose multipliers are negligible next to the others' (on the
+  // default model the shoulder girdle's, about SC and AC, when only the arm is asked for a
+  // torque: their terms of stationarity are 1e-15 of the arm's at p = 100, since any activation
+  // below the largest costs next to nothing there) form a block that one Newton system cannot
+  // resolve at its own scale, while the claim checks every muscle against its own terms. So:
+  // the answer with each muscle's stationarity judged against the largest muscle's only
+  // (PrimalNewton::stationarity_floor), which fixes every other muscle; then that block alone,
+  // min Σ_B w a^p s.t. A_RB a_B = τ_R − A_RO a_O on its rows R, by a solver of its size (with
+  // every method here, so a block within the block is split again; R excludes the row of the
+  // largest weight, so each level is smaller); and the joined answer checked as any other. The
+  // block's cost is below the others' rounding, so fixing the others changes their answer by
+  // less than the claim can see; the check, in the problem's units, says whether it did.
+  // Allocates (the block's solver): it runs only where the methods above have failed.
+  struct Restore {
+    PrimalNewton& primal;
+    ~Restore() { primal.stationarity_floor = 0.0; }
+  } restore{primal_};
+  primal_.stationarity_floor = block_stationarity;
+  bool coarse = false;
+  for (int attempt = 0; attempt < 6 && !coarse; ++attempt) {
+    primal_.own_scale_floor = attempt % 3 == 2 ? 0.0 : own_scale_floor;
+    primal_.separate_torque_step = attempt % 3 == 1;
+    if (attempt < 3) {
+      if (solve_by_continuation(problem, p, log_scale)) return true;
+    } else {
+      y_ = barrier_point_;
+      if (cross_over(problem, p, log_scale)) return true;
+    }
+    coarse = last_primal_ == PrimalStatus::converged;
+  }
+  if (!coarse) return false;
+  const Eigen::MatrixXd& A = problem.torque_per_activation;
+  const Eigen::Index m = axes_, n = muscles_;
+  // ν (nu_) of Σ (κ a / β)^p with β the primal start's; the rows' weights |ν_j| max_i |A_ji| / κ_i
+  // (what the row adds to its strongest muscle's stationarity).
+  double largest_weight = 0.0;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    double arm = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) arm = std::max(arm, std::abs(A(j, i)) / kappa_[i]);
+    block_rows_[j] = std::abs(nu_[j]) * arm;
+    largest_weight = std::max(largest_weight, block_rows_[j]);
+  }
+  if (!(largest_weight > 0.0)) return false;
+  std::vector<Eigen::Index> rows, block, others;
+  std::vector<char> in_rows(static_cast<std::size_t>(m));
+  for (Eigen::Index j = 0; j < m; ++j)
+    if ((in_rows[static_cast<std::size_t>(j)] = block_rows_[j] <= block_weight * largest_weight)) rows.push_back(j);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    bool inside = false, outside = false;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (A(j, i) == 0.0) continue;
+      (in_rows[static_cast<std::size_t>(j)] ? inside : outside) = true;
+    }
+    (inside && !outside ? block : others).push_back(i);
+  }
+  if (rows.empty() || block.empty()) return false;
+  const Eigen::Index r = static_cast<Eigen::Index>(rows.size()), b = static_cast<Eigen::Index>(block.size());
+  ActivationProblem sub;
+  sub.cost = problem.cost;
+  sub.exponent = problem.exponent;
+  sub.torque_per_activation.resize(r, b);
+  sub.torques.resize(r);
+  for (Eigen::Index k = 0; k < r; ++k) {
+    const Eigen::Index j = rows[static_cast<std::size_t>(k)];
+    double rest = problem.torques[j];
+    for (Eigen::Index i : others) rest -= A(j, i) * solution_.activations[i];
+    sub.torques[k] = rest;
+    for (Eigen::Index c = 0; c < b; ++c) sub.torque_per_activation(k, c) = A(j, block[static_cast<std::size_t>(c)]);
+  }
+  auto pick = [&](const Eigen::VectorXd& x, Eigen::VectorXd& out) {
+    if (x.size() == 0) return;
+    out.resize(b);
+    for (Eigen::Index c = 0; c < b; ++c) out[c] = x[block[static_cast<std::size_t>(c)]];
+  };
+  pick(problem.weights, sub.weights);
+  pick(problem.max_force, sub.max_force);
+  pick(problem.pcsa, sub.pcsa);
+  ActivationSolver inner(static_cast<int>(r), static_cast<int>(b));
+  inner.settings = settings;
+  const ActivationSolution& s = inner.solve(sub);
+  solution_.iterations += s.iterations;
+  if (s.status != SolveStatus::optimal) return false;
+  // Joined: the block's activations, the coarse answer's multipliers of the other rows and the
+  // block's of its rows, all as ν of the cost over its largest term, Σ (κ a / β')^p.
+  for (Eigen::Index c = 0; c < b; ++c) solution_.activations[block[static_cast<std::size_t>(c)]] = s.activations[c];
+  double joined = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) joined = std::max(joined, kappa_[i] * solution_.activations[i]);
+  if (!(joined > 0.0)) return false;
+  const double log_joined = log_scale + p * std::log(joined);  // log max_i w_i a_i^p
+  nu_ *= std::exp(p * (std::log(last_primal_beta_) - std::log(joined)));
+  for (Eigen::Index k = 0; k < r; ++k)
+    nu_[rows[static_cast<std::size_t>(k)]] =
+        std::isfinite(s.cost_log_scale) ? s.scaled_multipliers[k] * std::exp(s.cost_log_scale - log_joined) : 0.0;
+  y_ = kappa_.cwiseProduct(solution_.activations);
+  return check_power(problem, p, log_scale, joined);
 }
 
 bool ActivationSolver::cross_over(const ActivationProblem& problem, double p, double log_scale) {

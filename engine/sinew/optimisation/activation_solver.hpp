@@ -76,6 +76,9 @@ class ActivationSolver {
   void solve_barrier(const ActivationProblem& problem, double p, double log_scale);
   // Where the barrier and its finish fail: the primal method along exponents rising from 2.
   bool solve_by_continuation(const ActivationProblem& problem, double p, double log_scale);
+  // Where those fail too: the muscles acting only about rows of negligible multipliers solved
+  // apart, at their own scale, after the others.
+  bool solve_by_blocks(const ActivationProblem& problem, double p, double log_scale);
   // From an unfinished barrier point (y_, mu_): the primal method on the faces it suggests.
   bool cross_over(const ActivationProblem& problem, double p, double log_scale);
   // The LP criteria; with G a <= g its rows join the LP with slack columns (as phase 1 below).
@@ -130,6 +133,9 @@ class ActivationSolver {
   Eigen::VectorXd ones_, zeros_, upper_, nearest_a_, shrunk_b_, shrunk_h_, barrier_point_;
   const Eigen::MatrixXd* matrix_ = nullptr;  // M: the problem's A or scaled_
   double warm_exponent_ = 0.0;  // the exponent nu_ belongs to (0: no warm start)
+  PrimalStatus last_primal_ = PrimalStatus::stalled;  // of solve_primal's last call, and its β
+  double last_primal_beta_ = 1.0;
+  Eigen::VectorXd block_rows_;  // [axes] the rows' weights in solve_by_blocks
   // With inequalities: [A; G] in the problem's units and scaled, their right-hand sides, row
   // factors, multipliers (ν of the stacked rows, problem units), and their warm start.
   int inequalities_;

@@ -248,9 +248,19 @@ bool ActivationSolver::finish_on_rows(const ActivationProblem& problem, double p
     y_ = kappa_.cwiseProduct(s.activations);
     Eigen::Index join = -1, leave = -1;
     double worst_violation = settings.tolerances.torque, worst_sign = settings.tolerances.kkt;
-    double nu_scale = 0.0;
-    for (Eigen::Index j = 0; j < m + k; ++j)
-      nu_scale = std::max(nu_scale, std::abs(stacked_nu_[j]) * stacked_.row(j).cwiseAbs().maxCoeff());
+    // A held row's multiplier of the wrong sign (ν_r > 0) is judged by what clipping it to 0
+    // would change in the stationarity of each muscle it acts on, relative to that muscle's terms
+    // |∇f_i| + Σ_j |S_ji ν_j| (S = [A; G]; the cost over its largest term), as the claim judges
+    // each muscle. Relative to the largest row's weight instead, the cone's rows over the
+    // rotator cuff, whose terms are 1e-12 of the elbow's at p = 40 (solve_by_blocks), kept
+    // multipliers of the wrong sign at their own scale, which the check clipped and then found
+    // the cuff unstationary (KKT 0.8).
+    Eigen::VectorXd terms(muscles_);
+    for (Eigen::Index i = 0; i < muscles_; ++i) {
+      const double y = kappa_[i] * s.activations[i] / beta;
+      terms[i] = (p == 1.0 ? kappa_[i] / beta : p * kappa_[i] / beta * std::pow(y, p - 1.0)) +
+                 stacked_.col(i).cwiseAbs().dot(stacked_nu_.cwiseAbs());
+    }
     for (Eigen::Index r = 0; r < k; ++r) {
       if (!held[static_cast<std::size_t>(r)]) {
         double row = 0.0, extent = std::abs(g[r]), strongest = 0.0;  // as inequality_check
@@ -265,8 +275,10 @@ bool ActivationSolver::finish_on_rows(const ActivationProblem& problem, double p
           worst_violation = violation;
           join = r;
         }
-      } else if (nu_scale > 0.0) {
-        const double wrong = stacked_nu_[m + r] * G.row(r).cwiseAbs().maxCoeff() / nu_scale;
+      } else if (stacked_nu_[m + r] > 0.0) {
+        double wrong = 0.0;  // what clipping ν_r to 0 would change in a muscle's relative stationarity
+        for (Eigen::Index i = 0; i < muscles_; ++i)
+          if (G(r, i) != 0.0 && terms[i] > 0.0) wrong = std::max(wrong, stacked_nu_[m + r] * std::abs(G(r, i)) / terms[i]);
         if (wrong > worst_sign) {
           worst_sign = wrong;
           leave = r;

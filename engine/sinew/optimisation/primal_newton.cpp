@@ -223,13 +223,18 @@ PrimalStatus PrimalNewton::solve(const Eigen::MatrixXd& M, const Eigen::VectorXd
     // Stationarity on the face, and the bound muscle that most wants to move inwards.
     double face_error = 0.0, worst_release = release_tolerance;
     Eigen::Index release = -1;
+    // With stationarity_floor: the face's largest terms of stationarity, the floor's reference.
+    double largest_scale = 0.0;
+    if (stationarity_floor > 0.0)
+      for (Eigen::Index i = 0; i < n; ++i)
+        largest_scale = std::max(largest_scale, gradient_[i] + M.col(i).cwiseAbs().dot(mu.cwiseAbs()));
     for (Eigen::Index i = 0; i < n; ++i) {
       double s = 0.0, s_scale = 0.0;
       for (Eigen::Index j = 0; j < m; ++j) {
         s += M(j, i) * mu[j];
         s_scale += std::abs(M(j, i) * mu[j]);
       }
-      const double scale = gradient_[i] + s_scale;
+      const double scale = std::max(gradient_[i] + s_scale, stationarity_floor * largest_scale);
       if (scale <= 0.0) continue;
       const double z = (gradient_[i] - s) / scale;
       const signed char at = bound_[static_cast<std::size_t>(i)];

@@ -52,6 +52,12 @@ class PrimalNewton {
   // true: the torque-restoring part of each step is taken whole and only the descent part is
   // line-searched (where that keeps the box), instead of the line search scaling both.
   bool separate_torque_step = false;
+  // c > 0: each muscle's stationarity (and the sign of a bound muscle's multiplier) is judged
+  // relative to at least c times the largest muscle's terms of stationarity, not to its own
+  // alone: a block of muscles whose terms are all far below the others' (acting only about axes
+  // whose multipliers are negligible) is then left unresolved, to be solved apart at its own
+  // scale (ActivationSolver::solve_by_blocks). 0: every muscle to its own scale.
+  double stationarity_floor = 0.0;
   // [rows] or null: N·m per unit of each scaled row (as DualNewton::torque_units).
   const Eigen::VectorXd* torque_units = nullptr;
 
