@@ -368,3 +368,86 @@ TEST(Exponents, DefaultModelPoseAtExponentsFiftyAndSixty) {
 
 }  // namespace
 }  // namespace sinew
+
+namespace sinew {
+namespace {
+
+// Random problems shaped as the default model's girdle: rows asked for no torque (as SC and
+// AC when only the arm is loaded) on which a block of muscles acts alone, and coupling muscles
+// acting about them and about the loaded rows (as latissimus dorsi and pectoralis major). At
+// high p every activation below the largest costs next to nothing, so the coupling muscles are
+// recruited and the block must cancel their moments, while its multipliers are 1e-10 … 1e-80 of
+// the loaded rows': the muscles of the block are then checked against their own tiny terms of
+// stationarity. The test's own KKT check (every muscle against its own terms), and IPOPT (in
+// units where the least max a is 1) on the cost, which no answer may undercut, and on the
+// activations outside the block, which the cost determines to IPOPT's tolerance (the block's
+// own cost is below IPOPT's).
+constexpr int block_rows = 3, loaded_rows = 4, block_muscles = 8, coupling_muscles = 4, arm_muscles = 15;
+constexpr int block_axes = block_rows + loaded_rows;
+constexpr int block_total = block_muscles + coupling_muscles + arm_muscles;
+
+ActivationProblem block_instance(std::mt19937& rng, double p) {
+  std::normal_distribution<double> arm(0.0, 5.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(block_axes, block_total);
+  for (int i = 0; i < block_muscles + coupling_muscles; ++i)
+    for (int j = 0; j < block_rows; ++j) A(j, i) = arm(rng);
+  for (int i = block_muscles; i < block_total; ++i)
+    for (int j = block_rows; j < block_axes; ++j) A(j, i) = arm(rng);
+  Eigen::VectorXd a0 = Eigen::VectorXd::Zero(block_total);
+  for (int i = block_muscles + coupling_muscles; i < block_total; ++i) a0[i] = 0.05 + 0.4 * unit(rng);
+  ActivationProblem problem = test::make_problem(A, A * a0);  // the block's rows: τ = 0
+  problem.cost = Cost::sum_power;
+  problem.exponent = p;
+  return problem;
+}
+
+TEST(Exponents, BlocksOfNegligibleMultipliersOverRandomProblems) {
+  ActivationSolver solver(block_axes, block_total);
+  int compared = 0, coupled = 0;
+  double worst_kkt = 0.0, worst_multiplier_ratio = 1.0;
+  for (double p : {20.0, 50.0, 100.0}) {
+    std::mt19937 rng(static_cast<unsigned>(7 * p));
+    for (int k = 0; k < 6; ++k) {
+      const ActivationProblem problem = block_instance(rng, p);
+      const ActivationSolution& s = solver.solve(problem);
+      ASSERT_EQ(s.status, SolveStatus::optimal) << "p " << p << " #" << k << ": " << s.reason;
+      const Eigen::MatrixXd& A = problem.torque_per_activation;
+      const Eigen::Index n = A.cols();
+      const double beta = s.activations.maxCoeff();
+      const Eigen::VectorXd w = Eigen::VectorXd::Constant(n, std::pow(1.0 / beta, p));
+      const double e_kkt = kkt_error(A, w, p, s.activations, s.scaled_multipliers);
+      EXPECT_LT(torque_error(A, problem.torques, s.activations), kkt_tolerance) << p << " #" << k;
+      EXPECT_LT(e_kkt, kkt_tolerance) << p << " #" << k;
+      worst_kkt = std::max(worst_kkt, e_kkt);
+      if (s.activations.segment(block_muscles, coupling_muscles).maxCoeff() > 1e-3 * beta) ++coupled;
+      const double block_weight = s.scaled_multipliers.head(block_rows).cwiseAbs().maxCoeff() /
+                                  s.scaled_multipliers.tail(loaded_rows).cwiseAbs().maxCoeff();
+      if (block_weight > 0.0) worst_multiplier_ratio = std::min(worst_multiplier_ratio, block_weight);
+      if (k >= 3) continue;  // (IPOPT takes a second or more on some of these)
+      const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+      const double t = min_max_level(A, problem.torques, ones);
+      const Eigen::VectorXd v = Eigen::VectorXd::Constant(n, std::pow(1.0 / t, p));
+      Eigen::VectorXd reference;
+      if (!test::ipopt_power_cost(A, problem.torques, v, p, ones, reference)) continue;
+      double f = 0.0, f_reference = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        f += v[i] * std::pow(s.activations[i], p);
+        f_reference += v[i] * std::pow(std::max(reference[i], 0.0), p);
+      }
+      EXPECT_LE(f, f_reference * (1.0 + 1e-10 * p)) << p << " #" << k;
+      EXPECT_LT((s.activations - reference).tail(n - block_muscles).lpNorm<Eigen::Infinity>(), ipopt_tolerance)
+          << p << " #" << k;
+      ++compared;
+    }
+  }
+  std::printf("18 block problems optimal, worst KKT %.2g, block multipliers down to %.2g of the loaded rows'; "
+              "%d with the coupling muscles recruited, %d against IPOPT\n",
+              worst_kkt, worst_multiplier_ratio, coupled, compared);
+  EXPECT_GE(coupled, 12);  // the block must carry the coupling muscles' moments, or it tests nothing
+  EXPECT_LT(worst_multiplier_ratio, 1e-10);
+  EXPECT_GE(compared, 6);
+}
+
+}  // namespace
+}  // namespace sinew

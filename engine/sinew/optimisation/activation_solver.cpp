@@ -387,6 +387,10 @@ void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p,
   solution_.activations = y_.cwiseQuotient(kappa_).cwiseMin(1.0).cwiseMax(0.0);
   nu_ = row_.cwiseProduct(mu_);  // ν of Σ (κ a / β)^p
   if (check_power(problem, p, log_scale, barrier_.beta())) return;
+  const bool beyond = p > settings.dual_exponent_limit;
+  barrier_point_ = y_;
+  if (beyond && solve_by_blocks(problem, p, log_scale)) return;
+  y_ = barrier_point_;
   // The finish from the barrier's point, and the continuation in p, each with the primal
   // method's curvature floored per muscle by its own scale (beyond the dual's limit: it
   // finishes p = 15 … 25 and 50 on the default model where the face-wide floor alone crawls),
@@ -407,7 +411,6 @@ void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p,
     double floor;
     bool split;
   };
-  const bool beyond = p > settings.dual_exponent_limit;
   const Variant finishes[] = {{own_scale_floor, false}, {own_scale_floor, true}, {0.0, false}};
   const Variant continuations[] = {{0.0, false}, {own_scale_floor, false}, {own_scale_floor, true}};
   for (const Variant& v : finishes) {
@@ -425,7 +428,6 @@ void ActivationSolver::solve_barrier(const ActivationProblem& problem, double p,
       if (solve_by_continuation(problem, p, log_scale)) return;
     }
   }
-  if (beyond && solve_by_blocks(problem, p, log_scale)) return;
   char why[220];
   std::snprintf(why, sizeof why,
                 "the barrier method %s after %d Newton steps, then the active-set finish and the continuation "
@@ -465,32 +467,39 @@ bool ActivationSolver::solve_by_blocks(const ActivationProblem& problem, double 
   // torque: their terms of stationarity are 1e-15 of the arm's at p = 100, since any activation
   // below the largest costs next to nothing there) form a block that one Newton system cannot
   // resolve at its own scale, while the claim checks every muscle against its own terms. So:
-  // the answer with each muscle's stationarity judged against the largest muscle's only
-  // (PrimalNewton::stationarity_floor), which fixes every other muscle; then that block alone,
+  // a coarse answer, each muscle's stationarity judged against at least block_stationarity of
+  // the largest muscle's terms (PrimalNewton::stationarity_floor), which fixes every muscle
+  // outside the block to the claim's accuracy; then that block alone,
   // min Σ_B w a^p s.t. A_RB a_B = τ_R − A_RO a_O on its rows R, by a solver of its size (with
   // every method here, so a block within the block is split again; R excludes the row of the
   // largest weight, so each level is smaller); and the joined answer checked as any other. The
   // block's cost is below the others' rounding, so fixing the others changes their answer by
   // less than the claim can see; the check, in the problem's units, says whether it did.
-  // Allocates (the block's solver): it runs only where the methods above have failed.
+  // Allocates (the block's solver): it runs only where the barrier method has failed. The
+  // coarse answer from the barrier's point (as cross_over), then along p (as
+  // solve_by_continuation), each with the primal variants of solve_barrier; each coarse answer
+  // that converges is split, until one joined answer passes.
   struct Restore {
     PrimalNewton& primal;
     ~Restore() { primal.stationarity_floor = 0.0; }
   } restore{primal_};
-  primal_.stationarity_floor = block_stationarity;
-  bool coarse = false;
-  for (int attempt = 0; attempt < 6 && !coarse; ++attempt) {
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    primal_.stationarity_floor = block_stationarity;
     primal_.own_scale_floor = attempt % 3 == 2 ? 0.0 : own_scale_floor;
     primal_.separate_torque_step = attempt % 3 == 1;
+    last_primal_ = PrimalStatus::stalled;
     if (attempt < 3) {
-      if (solve_by_continuation(problem, p, log_scale)) return true;
-    } else {
       y_ = barrier_point_;
       if (cross_over(problem, p, log_scale)) return true;
+    } else if (settings.exponent_continuation) {
+      if (solve_by_continuation(problem, p, log_scale)) return true;
     }
-    coarse = last_primal_ == PrimalStatus::converged;
+    if (last_primal_ == PrimalStatus::converged && split_block(problem, p, log_scale)) return true;
   }
-  if (!coarse) return false;
+  return false;
+}
+
+bool ActivationSolver::split_block(const ActivationProblem& problem, double p, double log_scale) {
   const Eigen::MatrixXd& A = problem.torque_per_activation;
   const Eigen::Index m = axes_, n = muscles_;
   // ν (nu_) of Σ (κ a / β)^p with β the primal start's; the rows' weights |ν_j| max_i |A_ji| / κ_i

@@ -79,6 +79,9 @@ class ActivationSolver {
   // Where those fail too: the muscles acting only about rows of negligible multipliers solved
   // apart, at their own scale, after the others.
   bool solve_by_blocks(const ActivationProblem& problem, double p, double log_scale);
+  // From a coarse answer (solution_.activations, nu_ of the last solve_primal): the block split
+  // off, solved, joined and checked.
+  bool split_block(const ActivationProblem& problem, double p, double log_scale);
   // From an unfinished barrier point (y_, mu_): the primal method on the faces it suggests.
   bool cross_over(const ActivationProblem& problem, double p, double log_scale);
   // The LP criteria; with G a <= g its rows join the LP with slack columns (as phase 1 below).
