@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iterator>
+#include <limits>
 #include <random>
 
 #include "reference_solvers.hpp"
@@ -363,6 +364,60 @@ TEST(Exponents, DefaultModelPoseAtExponentsFiftyAndSixty) {
                              so.problem.inequality_matrix.cwiseAbs() * s.activations).maxCoeff();
       EXPECT_GE(slack.minCoeff(), -kkt_tolerance * extent) << stability;
     }
+  }
+}
+
+// The test's own KKT check of min Σ a^p s.t. A a = τ, G a <= g, 0 <= a <= 1 at (a, ν, λ), in
+// the cost's own units (as inequalities_test.cpp): bound multipliers z = ∇f − Aᵀν + Gᵀλ, their
+// complementarity relative to each muscle's own terms; λ >= 0, G a <= g and λ_k (g_k − G_k a) = 0
+// relative to the row's terms.
+double kkt_error_with_rows(const ActivationProblem& problem, double p, const ActivationSolution& s) {
+  const Eigen::MatrixXd& A = problem.torque_per_activation;
+  const Eigen::MatrixXd& G = problem.inequality_matrix;
+  const Eigen::VectorXd& a = s.activations;
+  const Eigen::VectorXd& nu = s.axis_multipliers;
+  const Eigen::VectorXd& lambda = s.inequality_multipliers;
+  double worst = 0.0;
+  for (Eigen::Index i = 0; i < A.cols(); ++i) {
+    const double grad = p * std::pow(a[i], p - 1.0);
+    const double scale = grad + A.col(i).cwiseAbs().dot(nu.cwiseAbs()) + G.col(i).cwiseAbs().dot(lambda.cwiseAbs());
+    const double z = grad - A.col(i).dot(nu) + G.col(i).dot(lambda);
+    if (scale > 0.0) worst = std::max(worst, (z > 0.0 ? z * a[i] : -z * (1.0 - a[i])) / scale);
+  }
+  for (Eigen::Index k = 0; k < G.rows(); ++k) {
+    if (lambda[k] < 0.0) return std::numeric_limits<double>::infinity();
+    const double slack = problem.inequality_bounds[k] - G.row(k).dot(a);
+    const double row_scale = std::abs(problem.inequality_bounds[k]) + G.row(k).cwiseAbs().dot(a.transpose());
+    worst = std::max(worst, std::max(-slack, 0.0) / row_scale);
+    if (lambda[k] > 0.0) worst = std::max(worst, std::abs(slack) / row_scale);
+  }
+  return worst;
+}
+
+// `sinew pose --set UH=90 --torque UH=10 --cost sum_power --exponent P` up to P = 100, with and
+// without the glenoid cone: optimal by the test's own KKT check. The girdle's multipliers are
+// down to 1e-88 of the elbow's at p = 100, the cuff's 1e-12 at p = 40 (all not_converged before
+// the block split: p = 70-100 in both settings, 30 and 40 with the cone).
+TEST(Exponents, DefaultModelPoseUpToExponentOneHundred) {
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  data.q[model.coordinate_index("UH")] = M_PI / 2.0;
+  evaluate(model, data);
+  for (double p : {30.0, 40.0, 70.0, 100.0})
+  for (bool stability : {false, true}) {
+    StaticOptimisationSettings settings;
+    settings.cost = Cost::sum_power;
+    settings.exponent = p;
+    settings.stability = stability;
+    StaticOptimisation so = make_static_optimisation(model, data, settings);
+    Eigen::VectorXd torques = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
+    torques[model.coordinate_index("UH")] = 10.0;
+    const ActivationSolution& s = solve_static_optimisation(model, data, torques, HandLoad{}, false, so);
+    ASSERT_EQ(s.status, SolveStatus::optimal) << p << ", " << stability << ": " << s.reason;
+    EXPECT_LT(torque_error(so.problem.torque_per_activation, so.problem.torques, s.activations), kkt_tolerance);
+    EXPECT_GE(s.activations.minCoeff(), 0.0);
+    EXPECT_LE(s.activations.maxCoeff(), 1.0);
+    EXPECT_LT(kkt_error_with_rows(so.problem, p, s), kkt_tolerance) << p << ", " << stability;
   }
 }
 

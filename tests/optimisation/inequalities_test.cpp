@@ -221,6 +221,71 @@ TEST(Inequalities, HigherExponentsOverRandomProblems) {
   EXPECT_GE(compared, 10);
 }
 
+// As random_instance, shaped as the default model's girdle (exponents_test.cpp,
+// BlocksOfNegligibleMultipliersOverRandomProblems): the first 3 rows asked for no torque, muscles
+// 0-7 acting about them alone, 8-11 about them and the other rows, the rest about the other rows
+// only; the inequalities over muscles 8-34 (as the glenoid cone over the muscles crossing GH).
+Instance girdle_shaped_instance(std::mt19937& rng, double p) {
+  constexpr int block_rows = 3, block_muscles = 8, coupling = 4;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Instance x = random_instance(rng, p);
+  Eigen::MatrixXd& A = x.problem.torque_per_activation;
+  Eigen::MatrixXd& G = x.problem.inequality_matrix;
+  A.block(block_rows, 0, axes - block_rows, block_muscles).setZero();
+  A.block(0, block_muscles + coupling, block_rows, muscles - block_muscles - coupling).setZero();
+  G.leftCols(block_muscles).setZero();
+  Eigen::VectorXd a0 = Eigen::VectorXd::Zero(muscles);
+  for (int i = block_muscles + coupling; i < muscles; ++i) a0[i] = 0.05 + 0.4 * unit(rng);
+  x.problem.torques = A * a0;
+  x.problem.inequality_bounds = G * a0;
+  for (int k = 0; k < rows; ++k)
+    if (unit(rng) < 0.6) x.problem.inequality_bounds[k] += 200.0 * unit(rng);
+  return x;
+}
+
+// High exponents with the rows: p = 20, 50, 100, where every activation below the largest
+// costs next to nothing and the multipliers span many orders of magnitude; every other problem
+// girdle-shaped (girdle_shaped_instance). The test's own KKT
+// check, and IPOPT on the cost in units where the answer's largest activation is 1 (any
+// positive multiple of the cost has the same minimiser; in its own units Σ a^100 is ~1e-30,
+// below IPOPT's absolute tolerances).
+TEST(Inequalities, HighExponentsOverRandomProblems) {
+  ActivationSolver solver(axes, muscles, rows);
+  int solved = 0, binding = 0, compared = 0;
+  for (double p : {20.0, 50.0, 100.0}) {
+    std::mt19937 rng(static_cast<unsigned>(17 * p));
+    for (int n = 0; n < 8; ++n) {
+      const Instance x = n % 2 ? girdle_shaped_instance(rng, p) : random_instance(rng, p);
+      const std::string what = "p " + std::to_string(p) + " #" + std::to_string(n);
+      const ActivationSolution& s = solver.solve(x.problem);
+      ASSERT_EQ(s.status, SolveStatus::optimal) << what << ": " << s.reason;
+      binding += expect_kkt(x.problem, p, s, what).binding;
+      ++solved;
+      if (n >= 4) continue;
+      const Eigen::VectorXd v = Eigen::VectorXd::Constant(muscles, std::pow(1.0 / s.activations.maxCoeff(), p));
+      Eigen::VectorXd reference;
+      if (!test::ipopt_power_cost(x.problem.torque_per_activation, x.problem.torques, x.problem.inequality_matrix,
+                                  x.problem.inequality_bounds, v, p, Eigen::VectorXd::Ones(muscles), reference))
+        continue;
+      // On the girdle-shaped problems the block's own cost is below IPOPT's tolerances: there
+      // the activations outside it, and the cost, which no answer may undercut.
+      const Eigen::Index from = n % 2 ? 8 : 0;
+      EXPECT_LT((s.activations - reference).tail(muscles - from).lpNorm<Eigen::Infinity>(), ipopt_tolerance) << what;
+      double f = 0.0, f_reference = 0.0;
+      for (Eigen::Index i = 0; i < muscles; ++i) {
+        f += v[i] * std::pow(s.activations[i], p);
+        f_reference += v[i] * std::pow(std::max(reference[i], 0.0), p);
+      }
+      EXPECT_LE(f, f_reference * (1.0 + 1e-10 * p)) << what;
+      ++compared;
+    }
+  }
+  std::printf("%d problems at p = 20, 50, 100 optimal, %d binding rows, %d against IPOPT\n", solved, binding,
+              compared);
+  EXPECT_GT(binding, solved);
+  EXPECT_GE(compared, 6);
+}
+
 // The LP criteria with the rows, against CLP on the same LP: Σ a (sum_power, p = 1) and
 // min max a; the objective to 1e-9 (relative), the rows and the torques met.
 TEST(Inequalities, LinearAndMinMaxCriteriaAgainstClp) {
