@@ -36,12 +36,14 @@ constexpr double continuation_ratio = 1.2;
 // (PrimalNewton::own_scale_floor; docs/optimisation.md, Limits).
 constexpr double own_scale_floor = 1.0;
 // Rows whose weight |ν_j| max_i |A_ji| / κ_i is at most this fraction of the largest row's hold
-// the block that solve_by_blocks solves apart.
-constexpr double block_weight = 1e-10;
+// the block that solve_by_blocks solves apart; tried in turn (on the default model the girdle's
+// rows are 1e-15 … 1e-88 of the elbow's when only the arm is loaded, and between 1e-10 and 1e-6
+// under a hand load, with the arm's at 1e-35 below them).
+constexpr double block_weights[] = {1e-10, 1e-6, 1e-13};
 // The first, coarse solve of solve_by_blocks judges each muscle's stationarity relative to at
 // least this fraction of the largest muscle's terms (PrimalNewton::stationarity_floor): above
-// block_weight, so that a muscle left out of the block but whose terms are small (down to
-// block_weight of the largest) is still resolved to the face tolerance times 100 at its own scale.
+// the first of block_weights, so that a muscle left out of the block but whose terms are small
+// (down to 1e-10 of the largest) is still resolved to the face tolerance times 100 at its own scale.
 constexpr double block_stationarity = 1e-8;
 
 double weight(const ActivationProblem& problem, Eigen::Index i) {
@@ -494,12 +496,18 @@ bool ActivationSolver::solve_by_blocks(const ActivationProblem& problem, double 
     } else if (settings.exponent_continuation) {
       if (solve_by_continuation(problem, p, log_scale)) return true;
     }
-    if (last_primal_ == PrimalStatus::converged && split_block(problem, p, log_scale)) return true;
+    if (last_primal_ != PrimalStatus::converged) continue;
+    const Eigen::VectorXd coarse_a = solution_.activations, coarse_nu = nu_;
+    for (double weight : block_weights) {
+      if (split_block(problem, p, log_scale, weight)) return true;
+      solution_.activations = coarse_a;
+      nu_ = coarse_nu;
+    }
   }
   return false;
 }
 
-bool ActivationSolver::split_block(const ActivationProblem& problem, double p, double log_scale) {
+bool ActivationSolver::split_block(const ActivationProblem& problem, double p, double log_scale, double weight) {
   const Eigen::MatrixXd& A = problem.torque_per_activation;
   const Eigen::Index m = axes_, n = muscles_;
   // ν (nu_) of Σ (κ a / β)^p with β the primal start's; the rows' weights |ν_j| max_i |A_ji| / κ_i
@@ -515,7 +523,7 @@ bool ActivationSolver::split_block(const ActivationProblem& problem, double p, d
   std::vector<Eigen::Index> rows, block, others;
   std::vector<char> in_rows(static_cast<std::size_t>(m));
   for (Eigen::Index j = 0; j < m; ++j)
-    if ((in_rows[static_cast<std::size_t>(j)] = block_rows_[j] <= block_weight * largest_weight)) rows.push_back(j);
+    if ((in_rows[static_cast<std::size_t>(j)] = block_rows_[j] <= weight * largest_weight)) rows.push_back(j);
   for (Eigen::Index i = 0; i < n; ++i) {
     bool inside = false, outside = false;
     for (Eigen::Index j = 0; j < m; ++j) {

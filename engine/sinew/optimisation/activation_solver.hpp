@@ -76,12 +76,13 @@ class ActivationSolver {
   void solve_barrier(const ActivationProblem& problem, double p, double log_scale);
   // Where the barrier and its finish fail: the primal method along exponents rising from 2.
   bool solve_by_continuation(const ActivationProblem& problem, double p, double log_scale);
-  // Where those fail too: the muscles acting only about rows of negligible multipliers solved
-  // apart, at their own scale, after the others.
+  // Beyond the dual's limit, where the barrier method's point fails its check (before the
+  // finish and the continuation above): the muscles acting only about rows of negligible
+  // multipliers solved apart, at their own scale, after the others.
   bool solve_by_blocks(const ActivationProblem& problem, double p, double log_scale);
-  // From a coarse answer (solution_.activations, nu_ of the last solve_primal): the block split
-  // off, solved, joined and checked.
-  bool split_block(const ActivationProblem& problem, double p, double log_scale);
+  // From a coarse answer (solution_.activations, nu_ of the last solve_primal): the block of the
+  // rows of weight at most `weight` of the largest split off, solved, joined and checked.
+  bool split_block(const ActivationProblem& problem, double p, double log_scale, double weight);
   // From an unfinished barrier point (y_, mu_): the primal method on the faces it suggests.
   bool cross_over(const ActivationProblem& problem, double p, double log_scale);
   // The LP criteria; with G a <= g its rows join the LP with slack columns (as phase 1 below).
