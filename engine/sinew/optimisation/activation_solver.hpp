@@ -3,7 +3,8 @@
 // costs of problem.hpp. Made once for a size; solve() warm-starts from the previous call, so
 // a frame loop or a batch loop re-solves a slowly changing problem in a step or two.
 // Every solve allocates nothing after construction, except the rare one that falls back on IPOPT
-// (ActivationSolverSettings::interior_point_fallback).
+// (ActivationSolverSettings::interior_point_fallback), and beyond the dual's exponent limit
+// those that need the working set over the rows or the block split (solve_by_blocks).
 //
 // Every status is checked after solving, in the problem's own units (certificates.hpp):
 // optimal only when the torques are met, the bounds hold and the KKT conditions (or the LP
