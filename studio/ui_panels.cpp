@@ -433,9 +433,18 @@ void draw_selection(const Document& doc, PanelState& st, const Viewport& view) {
   const double fmax = m.max_force(i);
   if (line.muscle >= 0) ImGui::Text("muscle %s, PCSA %.2f cm2 x %.2f", m.muscles[line.muscle].name.c_str(), m.muscles[line.muscle].pcsa * 1e4, line.pcsa_fraction);
   if (i < int(doc.data.lines.size())) ImGui::Text("length %.1f cm", doc.data.lines[i].length * 100);
-  const bool solved = doc.solve.status == SolveStatus::optimal && i < doc.solve.activation.size();
-  if (solved) ImGui::Text("activation %.3f, force %.0f N of %.0f N", doc.solve.activation[i], doc.solve.activation[i] * fmax, fmax);
-  else ImGui::Text("force: no solution (F_max %.0f N)", fmax);
+  // What the view colours the line by: the run's result at this frame when the timeline
+  // shows it (ShownActivations), else the studio's own solve.
+  if (st.shown.from_result) {
+    if (st.shown.values)
+      ImGui::Text("activation %.3f, force %.0f N of %.0f N (the run's result)", st.shown.values[i], st.shown.values[i] * fmax, fmax);
+    else
+      ImGui::Text("force: the run has no solution at this frame (F_max %.0f N)", fmax);
+  } else {
+    const bool solved = doc.solve.status == SolveStatus::optimal && i < doc.solve.activation.size();
+    if (solved) ImGui::Text("activation %.3f, force %.0f N of %.0f N", doc.solve.activation[i], doc.solve.activation[i] * fmax, fmax);
+    else ImGui::Text("force: no solution (F_max %.0f N)", fmax);
+  }
   if (ImGui::BeginTable("arms", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
     ImGui::TableSetupColumn("axis");
     ImGui::TableSetupColumn("moment arm, cm");
