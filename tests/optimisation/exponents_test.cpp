@@ -335,38 +335,6 @@ TEST(Exponents, FinishFromTheBarrierPointBeyondItsReach) {
   }
 }
 
-// `sinew pose --set UH=90 --torque UH=10 --cost sum_power --exponent P`, P = 50 and 60, with the
-// girdle's rows and with and without the glenoid cone: optimal (all four were not_converged
-// before the per-muscle curvature floor and the separate torque step). The claim is the solver's own check (certificates.hpp, tested in
-// claims_test.cpp); here the torques are checked again independently.
-TEST(Exponents, DefaultModelPoseAtExponentsFiftyAndSixty) {
-  const Model model = load_default_model();
-  Data data = make_data(model);
-  data.q[model.coordinate_index("UH")] = M_PI / 2.0;
-  evaluate(model, data);
-  for (double p : {50.0, 60.0})
-  for (bool stability : {false, true}) {
-    StaticOptimisationSettings settings;
-    settings.cost = Cost::sum_power;
-    settings.exponent = p;
-    settings.stability = stability;
-    StaticOptimisation so = make_static_optimisation(model, data, settings);
-    Eigen::VectorXd torques = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
-    torques[model.coordinate_index("UH")] = 10.0;
-    const ActivationSolution& s = solve_static_optimisation(model, data, torques, HandLoad{}, false, so);
-    ASSERT_EQ(s.status, SolveStatus::optimal) << p << ", " << stability << ": " << s.reason;
-    EXPECT_LT(torque_error(so.problem.torque_per_activation, so.problem.torques, s.activations), kkt_tolerance);
-    EXPECT_GE(s.activations.minCoeff(), 0.0);
-    EXPECT_LE(s.activations.maxCoeff(), 1.0);
-    if (so.problem.inequality_matrix.rows() != 0) {
-      const Eigen::VectorXd slack = so.problem.inequality_bounds - so.problem.inequality_matrix * s.activations;
-      const double extent = (so.problem.inequality_bounds.cwiseAbs() +
-                             so.problem.inequality_matrix.cwiseAbs() * s.activations).maxCoeff();
-      EXPECT_GE(slack.minCoeff(), -kkt_tolerance * extent) << stability;
-    }
-  }
-}
-
 // The test's own KKT check of min Σ a^p s.t. A a = τ, G a <= g, 0 <= a <= 1 at (a, ν, λ), in
 // the cost's own units (as inequalities_test.cpp): bound multipliers z = ∇f − Aᵀν + Gᵀλ, their
 // complementarity relative to each muscle's own terms; λ >= 0, G a <= g and λ_k (g_k − G_k a) = 0
@@ -395,15 +363,16 @@ double kkt_error_with_rows(const ActivationProblem& problem, double p, const Act
 }
 
 // `sinew pose --set UH=90 --torque UH=10 --cost sum_power --exponent P` up to P = 100, with and
-// without the glenoid cone: optimal by the test's own KKT check. The girdle's multipliers are
-// down to 1e-88 of the elbow's at p = 100, the cuff's 1e-12 at p = 40 (all not_converged before
-// the block split: p = 70-100 in both settings, 30 and 40 with the cone).
+// without the glenoid cone: optimal by the test's own KKT check, which includes G a <= g. The
+// girdle's multipliers are down to 1e-88 of the elbow's at p = 100, the cuff's 1e-12 at p = 40
+// (not_converged before the block split: p = 70-100 in both settings, 30 and 40 with the cone;
+// 50 and 60 before the per-muscle curvature floor and the separate torque step).
 TEST(Exponents, DefaultModelPoseUpToExponentOneHundred) {
   const Model model = load_default_model();
   Data data = make_data(model);
   data.q[model.coordinate_index("UH")] = M_PI / 2.0;
   evaluate(model, data);
-  for (double p : {30.0, 40.0, 70.0, 100.0})
+  for (double p : {30.0, 40.0, 50.0, 60.0, 70.0, 100.0})
   for (bool stability : {false, true}) {
     StaticOptimisationSettings settings;
     settings.cost = Cost::sum_power;

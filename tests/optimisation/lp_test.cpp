@@ -16,6 +16,26 @@ namespace {
 constexpr int axes = 7, muscles = 35;
 constexpr double clp_tolerance = 1e-6;  // relative to 1 + |value|, N·m
 
+// CLP's range of axis j: max and min of (A a)_j with the other axes held at τ, G a <= g and
+// 0 <= a <= 1, with E = [A; G] and the rows as row bounds.
+struct ClpRange {
+  double max = 0.0, min = 0.0;
+};
+ClpRange clp_range(const Eigen::MatrixXd& E, const Eigen::VectorXd& tau, const Eigen::VectorXd& g, Eigen::Index j) {
+  const Eigen::Index m = tau.size(), k = g.size(), n = E.cols();
+  Eigen::VectorXd lo(m + k), hi(m + k), x;
+  lo << tau, Eigen::VectorXd::Constant(k, -1e30);
+  hi << tau, g;
+  lo[j] = -1e30;
+  hi[j] = 1e30;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), one = Eigen::VectorXd::Ones(n);
+  const Eigen::VectorXd row = E.row(j).transpose();
+  double f_max = 0.0, f_min = 0.0;
+  EXPECT_EQ(test::clp_solve(E, lo, hi, -row, zero, one, x, f_max), test::ClpResult::optimal);
+  EXPECT_EQ(test::clp_solve(E, lo, hi, row, zero, one, x, f_min), test::ClpResult::optimal);
+  return {-f_max, f_min};
+}
+
 TEST(FeasibleRanges, SingleAxisIsTheSumOfEachSign) {
   Eigen::MatrixXd A(1, 4);
   A << 2, -1, 3, -0.5;
@@ -29,22 +49,14 @@ TEST(FeasibleRanges, SingleAxisIsTheSumOfEachSign) {
 TEST(FeasibleRanges, AgreeWithClp) {
   std::mt19937 rng(7);
   FeasibleRanges ranges(axes, muscles);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(muscles), one = Eigen::VectorXd::Ones(muscles);
   for (int k = 0; k < 30; ++k) {
     const test::RandomProblem p = test::random_feasible(rng, axes, muscles);
     const auto& r = ranges.compute(p.A, p.tau);
     for (int j = 0; j < axes; ++j) {
       ASSERT_EQ(r[j].status, RangeStatus::ok);
-      Eigen::VectorXd lo = p.tau, hi = p.tau, x;
-      lo[j] = -1e30;
-      hi[j] = 1e30;
-      double f_max = 0.0, f_min = 0.0;
-      ASSERT_EQ(test::clp_solve(p.A, lo, hi, -p.A.row(j).transpose(), zero, one, x, f_max),
-                test::ClpResult::optimal);
-      ASSERT_EQ(test::clp_solve(p.A, lo, hi, p.A.row(j).transpose(), zero, one, x, f_min),
-                test::ClpResult::optimal);
-      EXPECT_NEAR(r[j].max, -f_max, clp_tolerance * (1.0 + std::abs(f_max))) << k << " " << j;
-      EXPECT_NEAR(r[j].min, f_min, clp_tolerance * (1.0 + std::abs(f_min))) << k << " " << j;
+      const ClpRange clp = clp_range(p.A, p.tau, Eigen::VectorXd(), j);
+      EXPECT_NEAR(r[j].max, clp.max, clp_tolerance * (1.0 + std::abs(clp.max))) << k << " " << j;
+      EXPECT_NEAR(r[j].min, clp.min, clp_tolerance * (1.0 + std::abs(clp.min))) << k << " " << j;
       EXPECT_LE(r[j].min, p.tau[j] + 1e-9);  // the request itself is feasible
       EXPECT_GE(r[j].max, p.tau[j] - 1e-9);
     }
@@ -58,7 +70,7 @@ TEST(FeasibleRanges, WithInequalitiesAgreeWithClp) {
   constexpr int rows = 4;
   std::normal_distribution<double> n(0.0, 1.0);
   FeasibleRanges ranges(axes, muscles, rows), plain(axes, muscles);
-  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(muscles), one = Eigen::VectorXd::Ones(muscles);
+  const Eigen::VectorXd one = Eigen::VectorXd::Ones(muscles);
   int narrower = 0;
   for (int k = 0; k < 20; ++k) {
     const test::RandomProblem p = test::random_feasible(rng, axes, muscles);
@@ -78,16 +90,9 @@ TEST(FeasibleRanges, WithInequalitiesAgreeWithClp) {
     E << p.A, problem.inequality_matrix;
     for (int j = 0; j < axes; ++j) {
       ASSERT_EQ(r[j].status, RangeStatus::ok) << k << " " << j;
-      Eigen::VectorXd lo(axes + rows), hi(axes + rows), x;
-      lo << p.tau, Eigen::VectorXd::Constant(rows, -1e30);
-      hi << p.tau, problem.inequality_bounds;
-      lo[j] = -1e30;
-      hi[j] = 1e30;
-      double f_max = 0.0, f_min = 0.0;
-      ASSERT_EQ(test::clp_solve(E, lo, hi, -p.A.row(j).transpose(), zero, one, x, f_max), test::ClpResult::optimal);
-      ASSERT_EQ(test::clp_solve(E, lo, hi, p.A.row(j).transpose(), zero, one, x, f_min), test::ClpResult::optimal);
-      EXPECT_NEAR(r[j].max, -f_max, clp_tolerance * (1.0 + std::abs(f_max))) << k << " " << j;
-      EXPECT_NEAR(r[j].min, f_min, clp_tolerance * (1.0 + std::abs(f_min))) << k << " " << j;
+      const ClpRange clp = clp_range(E, p.tau, problem.inequality_bounds, j);
+      EXPECT_NEAR(r[j].max, clp.max, clp_tolerance * (1.0 + std::abs(clp.max))) << k << " " << j;
+      EXPECT_NEAR(r[j].min, clp.min, clp_tolerance * (1.0 + std::abs(clp.min))) << k << " " << j;
       EXPECT_LE(r[j].max, q[j].max + 1e-9);  // the rows only take away
       EXPECT_GE(r[j].min, q[j].min - 1e-9);
       narrower += r[j].max < q[j].max - 1e-6 || r[j].min > q[j].min + 1e-6;
@@ -125,7 +130,6 @@ TEST(FeasibleRanges, OnTheDefaultModelWithTheGirdleAndTheConeAgreeWithClp) {
     const auto& r = cold.compute(p);
     Eigen::MatrixXd E(m + k, n);
     E << p.torque_per_activation, p.inequality_matrix;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n), one = Eigen::VectorXd::Ones(n);
     for (Eigen::Index j = 0; j < m; ++j) {
       ++ranges;
       if (r[j].status == RangeStatus::not_converged) {
@@ -133,17 +137,9 @@ TEST(FeasibleRanges, OnTheDefaultModelWithTheGirdleAndTheConeAgreeWithClp) {
         continue;
       }
       ASSERT_EQ(r[j].status, RangeStatus::ok) << t << " " << j;  // the request itself is met
-      Eigen::VectorXd lo(m + k), hi(m + k), x;
-      lo << p.torques, Eigen::VectorXd::Constant(k, -1e30);
-      hi << p.torques, p.inequality_bounds;
-      lo[j] = -1e30;
-      hi[j] = 1e30;
-      double f_max = 0.0, f_min = 0.0;
-      const Eigen::VectorXd row = p.torque_per_activation.row(j).transpose();
-      ASSERT_EQ(test::clp_solve(E, lo, hi, -row, zero, one, x, f_max), test::ClpResult::optimal);
-      ASSERT_EQ(test::clp_solve(E, lo, hi, row, zero, one, x, f_min), test::ClpResult::optimal);
-      EXPECT_NEAR(r[j].max, -f_max, clp_tolerance * (1.0 + std::abs(f_max))) << t << " " << j;
-      EXPECT_NEAR(r[j].min, f_min, clp_tolerance * (1.0 + std::abs(f_min))) << t << " " << j;
+      const ClpRange clp = clp_range(E, p.torques, p.inequality_bounds, j);
+      EXPECT_NEAR(r[j].max, clp.max, clp_tolerance * (1.0 + std::abs(clp.max))) << t << " " << j;
+      EXPECT_NEAR(r[j].min, clp.min, clp_tolerance * (1.0 + std::abs(clp.min))) << t << " " << j;
       ++compared;
     }
   }
