@@ -93,7 +93,6 @@ bool collect_ranges(Document& doc) {
   // Newer than those shown: the last solve's (then none are pending), or, along a drag, an
   // earlier frame's, shown until the last solve's arrive.
   if (r.version <= doc.solve.ranges_version || r.version > doc.evaluated_version) return false;
-  if (r.version == doc.evaluated_version && !doc.solve.ranges_requested) return false;
   fill_ranges(doc, r.version, r.axes, r.ranges);
   doc.ranges_seconds = r.seconds;
   return true;
