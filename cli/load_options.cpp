@@ -33,15 +33,15 @@ void LoadOptions::add_equilibrium_to(CLI::App& command) {
       "--seven-axes", seven_axes,
       "The seed's problem: torques about SC.x, SC.z, GH.x, GH.y, GH.z, UH and UR only, with neither the AC "
       "moments nor the thorax's contact on the scapula (default: the whole girdle in equilibrium)");
-  conoid_option = command.add_flag(
-      "--conoid", conoid,
-      "With the girdle in equilibrium: hold the conoid ligament as well (a tension >= 0 from the clavicle to "
-      "the coracoid), so that SC and AC are balanced about every axis");
+  no_conoid_option = command.add_flag(
+      "--no-conoid", no_conoid,
+      "With the girdle in equilibrium: leave out the conoid ligament (by default held where the model has it, a "
+      "tension >= 0 from the clavicle to the coracoid, so that SC and AC are balanced about every axis); SC.y, "
+      "the clavicle's protraction, is then carried by SC unless --balance-sc-y");
   balance_sc_y_option = command.add_flag(
       "--balance-sc-y", balance_sc_y,
-      "With the girdle in equilibrium: balance SC.y, the clavicle's protraction, as well without the ligament, "
-      "which the default model's muscles and the thorax contact manage in under a third of postures (by default "
-      "SC carries it, as in the seed's problem)");
+      "With the girdle in equilibrium and --no-conoid (or a model without the ligament): balance SC.y as well, "
+      "which the default model's muscles and the thorax contact manage in under a third of postures");
 }
 
 void LoadOptions::add_axes_to(CLI::App& command) {
@@ -79,7 +79,7 @@ std::vector<int> LoadOptions::constrained_axes(const Model& model) const {
 
 bool LoadOptions::girdle_equilibrium(const Model& model, bool torque_series) const {
   return girdle_balanced(model, given(seven_axes_option), given(axes_option), given(balance_sc_y_option),
-                         given(conoid_option), torque_series, {"", "--seven-axes", "--axes", "--balance-sc-y", "--conoid"});
+                         given(no_conoid_option), torque_series, {"", "--seven-axes", "--axes", "--balance-sc-y", "--no-conoid"});
 }
 
 void LoadOptions::set_cost(ActivationProblem& problem) const {

@@ -23,8 +23,8 @@ struct LoadOptions {
   bool no_stability = false;         // --no-stability: the plain torque problem
   bool seven_axes = false;           // --seven-axes: the seed's torque balance, no girdle equilibrium
   const CLI::Option* seven_axes_option = nullptr;
-  bool conoid = false;               // --conoid: the girdle held by the conoid ligament too
-  const CLI::Option* conoid_option = nullptr;
+  bool no_conoid = false;            // --no-conoid: the girdle without the conoid ligament
+  const CLI::Option* no_conoid_option = nullptr;
   bool balance_sc_y = false;         // --balance-sc-y: SC.y (the clavicle's protraction) balanced too
   const CLI::Option* balance_sc_y_option = nullptr;
   std::string axes;                  // "SC.x,SC.z,..." (default: the seed's)
@@ -37,7 +37,7 @@ struct LoadOptions {
 
   void add_to(CLI::App& command);
   void add_axes_to(CLI::App& command);  // --axes alone (part of add_to)
-  // --no-stability, --seven-axes, --conoid, --balance-sc-y alone (part of add_to)
+  // --no-stability, --seven-axes, --no-conoid, --balance-sc-y alone (part of add_to)
   void add_equilibrium_to(CLI::App& command);
   void add_cost_to(CLI::App& command);  // --cost and --exponent alone (part of add_to)
   bool requested() const { return !torques.empty() || !hand_load.empty() || !hand_moment.empty(); }

@@ -50,7 +50,7 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
   settings.exponent = criterion.exponent;
   settings.stability = !options.loads.no_stability;
   settings.girdle = options.loads.girdle_equilibrium(model);
-  settings.conoid = options.loads.conoid;
+  settings.conoid = !options.loads.no_conoid;
   settings.balance_sc_y = options.loads.balance_sc_y;
   if (!settings.girdle)
     settings.axes = options.loads.constrained_axes(model);
@@ -68,7 +68,7 @@ int run_pose(const GlobalOptions& global, const PoseOptions& options) {
       if (!solver.accepts_torque(c))
         throw InputError("", 0, "--torque " + t, "'" + model.coordinates[c].name + "' is not a constrained axis (" +
                          (solver.balanced() && c == solver.static_optimisation().girdle_equilibrium->free_coordinate
-                              ? "balance it with --balance-sc-y or --conoid, or add it with --axes)"
+                              ? "hold the conoid ligament (drop --no-conoid) or balance it with --balance-sc-y, or add it with --axes)"
                               : "add it with --axes)"));
     }
     LoadOptions::check_cost_magnitudes(model, criterion);

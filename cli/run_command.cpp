@@ -136,7 +136,7 @@ void run(const GlobalOptions& global, const RunOptions& o) {
   settings.exponent = criterion.exponent;
   // As `sinew pose`: the girdle in equilibrium (with a hand load) and stability by default.
   settings.girdle = o.criterion.girdle_equilibrium(model, torques != nullptr);
-  settings.conoid = o.criterion.conoid;
+  settings.conoid = !o.criterion.no_conoid;
   settings.balance_sc_y = o.criterion.balance_sc_y;
   settings.stability = !o.criterion.no_stability;
   settings.lengths = o.lengths;

@@ -167,6 +167,8 @@ scapulothoracic:
   # the coracoid (insertion, scapula frame): [DAS3] model_struct conoid_origin and
   # conoid_insertion. The girdle's equilibrium holds it as a tension of unknown size >= 0 along
   # the line between them (as AnyBody's reaction; docs/joint_loads.md): only the line is used.
+  # Held by default, so that SC and AC are balanced about every axis (--no-conoid leaves it out
+  # and SC.y to the joint, as the seed's problem).
   # DAS3's spring (conoid_length 0.0174 m at rest, conoid_stiffness 80000 N/m, chosen to match
   # cadaver force-displacement data, Harris et al. 2000, Am J Sports Med 28:103) is not: with
   # these two points the ligament is at least 24.5 mm long over DAS3's whole AC range (AC_y,
@@ -347,7 +349,7 @@ obstacles:
 # Strength calibration (fitted, not applied: see the end of this note): each muscle's max_stress
 # (specific tension) would be 600 kPa times its group's factor, fitted so that the model's
 # maximum isometric moments (sinew strength: by LP, every other axis at zero torque, girdle in
-# equilibrium, GH force in the glenoid) meet the published
+# equilibrium with the conoid ligament held, GH force in the glenoid) meet the published
 # dynamometry at DAS3's test postures: shoulder flexion, abduction and rotation from Otis and from
 # Garner & Pandy 2001, flexion also from Winters; elbow flexion/extension from Buchanan and
 # Amis 1979; pronation/supination from Garner & Pandy 2001 and Winters, as digitised in DAS3's
@@ -357,20 +359,21 @@ obstacles:
 # tests under Cauchy's loss (scale ln 1.42), prior 0.1 on ln(factor), factors in [1/4, 4]
 # (engine/sinew/validation/strength.hpp; `sinew strength --calibrate` reruns it from 600 kPa and
 # prints these numbers). The deltoid and the rotator cuff share a factor, and so do the pronator
-# teres and the supinator: fitted apart, the deltoid (0.37) and cuff (1.22) would let the
-# supraspinatus lead abduction torque at 30 deg, and the pronator (2.63) and supinator (0.91)
-# would bring in the supinator against the pronator teres in elbow flexion at full extension,
-# against the seed's results (tests/optimisation/seed_results_test.cpp). Result: 20 -> 21 of 32
-# tests inside the spread; the 11 outside are postures whose moment arms no factor mends
-# (docs/validation.md "Strength"). NOT APPLIED YET (the commented lines below each muscle's
+# teres and the supinator: fitted apart (measured before the ligament was held, SC.y free), the
+# deltoid (0.37) and cuff (1.22) would let the supraspinatus lead abduction torque at 30 deg,
+# and the pronator (2.63) and supinator (0.91) would bring in the supinator against the pronator
+# teres in elbow flexion at full extension, against the seed's results
+# (tests/optimisation/seed_results_test.cpp). Result: 19 -> 21 of 32 tests inside the spread
+# (20 -> 21 with SC.y free and no ligament); the 11 outside are postures whose moment arms no
+# factor mends (docs/validation.md "Strength"). NOT APPLIED YET (the commented lines below each muscle's
 # pcsa): the solver now takes them (`sinew pose --set UH=90 --torque UH=5, 10, 20`, which once
-# stalled, is optimal with them), but they gain one test while the eleven outside need the moment
+# stalled, is optimal with them), but they gain two tests while the eleven outside need the moment
 # arms mended first, and the joint-loads figures quoted in the docs and tests move with them; the
 # model keeps DAS3's 600 kPa until those are taken on together.
 muscles:
   - name: levator_scapulae
     pcsa: 3.33   # sum of DAS3 Fmax 200 N (lev_scap_1;lev_scap_2) / 60 N/cm2
-    # max_stress: 735.3   # strength fit, not applied (above): group scapular, 1.225 x 600 kPa
+    # max_stress: 719.9   # strength fit, not applied (above): group scapular, 1.200 x 600 kPa
     lines:
       - name: levator_scapulae   # DAS3 lev_scap_1, lev_scap_2
         # no obstacle (seed, DAS3)
@@ -378,7 +381,7 @@ muscles:
         insertion: {body: scapula, point: [-0.11217, 0.0188, -0.01718]}
   - name: trapezius
     pcsa: 25.35   # sum of DAS3 Fmax 1521 N (trapezius_upper, trapezius_middle, trapezius_lower) / 60 N/cm2
-    # max_stress: 735.3   # strength fit, not applied (above): group scapular, 1.225 x 600 kPa
+    # max_stress: 719.9   # strength fit, not applied (above): group scapular, 1.200 x 600 kPa
     lines:
       - name: trapezius_upper   # DAS3 trap_clav_1, trap_clav_2, trap_scap_1, trap_scap_2
         # origin: centroid of all four neck/C7 origins (trap_clav_1-2, trap_scap_1-2); insertion: near the AC joint on the scapula (seed), centroid of the acromial insertions of trap_scap_1-2
@@ -396,7 +399,7 @@ muscles:
         insertion: {body: scapula, point: [-0.08308, 0.00847, -0.00258]}
   - name: rhomboids
     pcsa: 7.23   # sum of DAS3 Fmax 434 N (rhomboid_minor, rhomboid_major) / 60 N/cm2
-    # max_stress: 735.3   # strength fit, not applied (above): group scapular, 1.225 x 600 kPa
+    # max_stress: 719.9   # strength fit, not applied (above): group scapular, 1.200 x 600 kPa
     lines:
       - name: rhomboid_minor   # DAS3 rhomboid_1
         pcsa_fraction: 0.1175   # DAS3 Fmax 51 of 434 N
@@ -408,7 +411,7 @@ muscles:
         insertion: {body: scapula, point: [-0.12678, -0.08607, -0.00566]}
   - name: serratus_anterior
     pcsa: 15.78   # sum of DAS3 Fmax 947 N (serratus_anterior_upper, serratus_anterior_middle, serratus_anterior_lower) / 60 N/cm2
-    # max_stress: 735.3   # strength fit, not applied (above): group scapular, 1.225 x 600 kPa
+    # max_stress: 719.9   # strength fit, not applied (above): group scapular, 1.200 x 600 kPa
     lines:
       - name: serratus_anterior_upper   # DAS3 serr_ant_8, serr_ant_9, serr_ant10, serr_ant11, serr_ant12
         # DAS3 runs serratus scapula -> rib; reversed here. Rib origin: centroid projected radially onto the DAS3 thorax ellipsoid
@@ -433,7 +436,7 @@ muscles:
           - {obstacle: thorax_serratus_lower}
   - name: pectoralis_minor
     pcsa: 5.12   # sum of DAS3 Fmax 307 N (4 elements) / 60 N/cm2
-    # max_stress: 735.3   # strength fit, not applied (above): group scapular, 1.225 x 600 kPa
+    # max_stress: 719.9   # strength fit, not applied (above): group scapular, 1.200 x 600 kPa
     lines:
       - name: pectoralis_minor   # DAS3 pect_min_1, pect_min_2, pect_min_3, pect_min_4
         origin: {body: thorax, point: [0.07515, -0.09185, -0.02278]}
@@ -442,7 +445,7 @@ muscles:
           - {obstacle: thorax_pectoralis_minor}
   - name: pectoralis_major
     pcsa: 19.80   # sum of DAS3 Fmax 1188 N (pectoralis_major_upper_clavicular, pectoralis_major_lower_sternal) / 60 N/cm2
-    # max_stress: 701.4   # strength fit, not applied (above): group pectoralis_major, 1.169 x 600 kPa
+    # max_stress: 712.4   # strength fit, not applied (above): group pectoralis_major, 1.187 x 600 kPa
     lines:
       - name: pectoralis_major_upper_clavicular   # DAS3 pect_maj_c_1, pect_maj_c_2
         pcsa_fraction: 0.2458   # DAS3 Fmax 292 of 1188 N
@@ -460,14 +463,14 @@ muscles:
           - {obstacle: humerus_shaft}
   - name: coracobrachialis
     pcsa: 7.72   # sum of DAS3 Fmax 463 N (coracobr_1;coracobr_2;coracobr_3) / 60 N/cm2
-    # max_stress: 701.4   # strength fit, not applied (above): group pectoralis_major, 1.169 x 600 kPa
+    # max_stress: 712.4   # strength fit, not applied (above): group pectoralis_major, 1.187 x 600 kPa
     lines:
       - name: coracobrachialis   # DAS3 coracobr_1, coracobr_2, coracobr_3
         origin: {body: scapula, point: [-0.01011, -0.01053, -0.07869]}
         insertion: {body: humerus, point: [-0.00492, -0.15904, -0.00528]}
   - name: supraspinatus
     pcsa: 10.35   # sum of DAS3 Fmax 621 N (4 elements) / 60 N/cm2
-    # max_stress: 564.7   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.941 x 600 kPa
+    # max_stress: 536.6   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.894 x 600 kPa
     lines:
       - name: supraspinatus   # DAS3 supra_1, supra_2, supra_3, supra_4
         origin: {body: scapula, point: [-0.07718, 0.01581, -0.02369]}
@@ -476,7 +479,7 @@ muscles:
           - {obstacle: humeral_head_cuff}
   - name: deltoid
     pcsa: 55.12   # sum of DAS3 Fmax 3307 N (deltoid_anterior, deltoid_lateral, deltoid_posterior) / 60 N/cm2
-    # max_stress: 564.7   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.941 x 600 kPa
+    # max_stress: 536.6   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.894 x 600 kPa
     lines:
       - name: deltoid_anterior   # DAS3 delt_clav_1, delt_clav_2, delt_clav_3, delt_clav_4
         pcsa_fraction: 0.1527   # DAS3 Fmax 505 of 3307 N
@@ -498,7 +501,7 @@ muscles:
           - {obstacle: humeral_head_deltoid}
   - name: infraspinatus
     pcsa: 23.87   # sum of DAS3 Fmax 1432 N (6 elements) / 60 N/cm2
-    # max_stress: 564.7   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.941 x 600 kPa
+    # max_stress: 536.6   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.894 x 600 kPa
     lines:
       - name: infraspinatus   # DAS3 infra_1, infra_2, infra_3, infra_4, infra_5, infra_6
         origin: {body: scapula, point: [-0.09842, -0.0463, -0.00569]}
@@ -507,7 +510,7 @@ muscles:
           - {obstacle: humeral_head_cuff}
   - name: subscapularis
     pcsa: 23.85   # sum of DAS3 Fmax 1431 N (11 elements) / 60 N/cm2
-    # max_stress: 564.7   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.941 x 600 kPa
+    # max_stress: 536.6   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.894 x 600 kPa
     lines:
       - name: subscapularis   # DAS3 subscap_1, subscap_2, subscap_3, subscap_4, subscap_5, subscap_6, subscap_7, subscap_8, subscap_9, subscap10, subscap11
         # the middle (humeral) points of subscap_1-3 dropped: the cuff sphere does their work
@@ -520,7 +523,7 @@ muscles:
           - {obstacle: humeral_head_cuff}
   - name: teres_minor
     pcsa: 8.28   # sum of DAS3 Fmax 497 N (ter_min_1;ter_min_2;ter_min_3) / 60 N/cm2
-    # max_stress: 564.7   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.941 x 600 kPa
+    # max_stress: 536.6   # strength fit, not applied (above): group deltoid_rotator_cuff, 0.894 x 600 kPa
     lines:
       - name: teres_minor   # DAS3 ter_min_1, ter_min_2, ter_min_3
         origin: {body: scapula, point: [-0.0533, -0.05867, -0.01213]}
@@ -529,7 +532,7 @@ muscles:
           - {obstacle: humeral_head_cuff}
   - name: teres_major
     pcsa: 10.13   # sum of DAS3 Fmax 608 N (4 elements) / 60 N/cm2
-    # max_stress: 597.8   # strength fit, not applied (above): group latissimus_teres_major, 0.996 x 600 kPa
+    # max_stress: 614.2   # strength fit, not applied (above): group latissimus_teres_major, 1.024 x 600 kPa
     lines:
       - name: teres_major   # DAS3 ter_maj_1, ter_maj_2, ter_maj_3, ter_maj_4
         origin: {body: scapula, point: [-0.0888, -0.09864, -0.00788]}
@@ -538,7 +541,7 @@ muscles:
           - {obstacle: humerus_shaft}
   - name: latissimus_dorsi
     pcsa: 9.37   # sum of DAS3 Fmax 562 N (latissimus_dorsi_upper, latissimus_dorsi_middle, latissimus_dorsi_lower) / 60 N/cm2
-    # max_stress: 597.8   # strength fit, not applied (above): group latissimus_teres_major, 0.996 x 600 kPa
+    # max_stress: 614.2   # strength fit, not applied (above): group latissimus_teres_major, 1.024 x 600 kPa
     lines:
       - name: latissimus_dorsi_upper   # DAS3 lat_dorsi_1, lat_dorsi_2
         pcsa_fraction: 0.2562   # DAS3 Fmax 144 of 562 N
@@ -563,7 +566,7 @@ muscles:
           - {obstacle: humerus_shaft}
   - name: biceps_brachii
     pcsa: 14.03   # sum of DAS3 Fmax 842 N (biceps_long, biceps_short) / 60 N/cm2
-    # max_stress: 515.7   # strength fit, not applied (above): group elbow_flexors, 0.859 x 600 kPa
+    # max_stress: 516.2   # strength fit, not applied (above): group elbow_flexors, 0.860 x 600 kPa
     lines:
       - name: biceps_long   # DAS3 bic_l
         # single DAS3 element. Its humerus via point is not DAS3's: DAS3's ([0.0217 0.0001 -0.0011])
@@ -592,7 +595,7 @@ muscles:
           - {obstacle: radius_biceps}
   - name: triceps_brachii
     pcsa: 55.83   # sum of DAS3 Fmax 3350 N (triceps_long, triceps_lateral, triceps_medial) / 60 N/cm2
-    # max_stress: 414.0   # strength fit, not applied (above): group elbow_extensors, 0.690 x 600 kPa
+    # max_stress: 414.1   # strength fit, not applied (above): group elbow_extensors, 0.690 x 600 kPa
     lines:
       - name: triceps_long   # DAS3 tric_long_1, tric_long_2, tric_long_3, tric_long_4
         # DAS3 runs tric_long ulna -> scapula; reversed here
@@ -615,7 +618,7 @@ muscles:
           - {obstacle: elbow_posterior}
   - name: brachialis
     pcsa: 17.32   # sum of DAS3 Fmax 1039 N (7 elements) / 60 N/cm2
-    # max_stress: 515.7   # strength fit, not applied (above): group elbow_flexors, 0.859 x 600 kPa
+    # max_stress: 516.2   # strength fit, not applied (above): group elbow_flexors, 0.860 x 600 kPa
     lines:
       - name: brachialis   # DAS3 brachialis_1, brachialis_2, brachialis_3, brachialis_4, brachialis_5, brachialis_6, brachialis_7
         origin: {body: humerus, point: [-0.00174, -0.18291, 0.00194]}
@@ -629,7 +632,7 @@ muscles:
           - {obstacle: elbow_anterior}
   - name: brachioradialis
     pcsa: 2.73   # sum of DAS3 Fmax 164 N (brachiorad_1;brachiorad_2;brachiorad_3) / 60 N/cm2
-    # max_stress: 515.7   # strength fit, not applied (above): group elbow_flexors, 0.859 x 600 kPa
+    # max_stress: 516.2   # strength fit, not applied (above): group elbow_flexors, 0.860 x 600 kPa
     lines:
       - name: brachioradialis   # DAS3 brachiorad_1, brachiorad_2, brachiorad_3
         origin: {body: humerus, point: [0.00465, -0.21957, 0.01449]}
@@ -638,7 +641,7 @@ muscles:
           - {obstacle: elbow_brachioradialis}
   - name: pronator_teres
     pcsa: 10.85   # sum of DAS3 Fmax 651 N (pron_teres_1;pron_teres_2) / 60 N/cm2
-    # max_stress: 702.4   # strength fit, not applied (above): group forearm_rotators, 1.171 x 600 kPa
+    # max_stress: 702.1   # strength fit, not applied (above): group forearm_rotators, 1.170 x 600 kPa
     lines:
       - name: pronator_teres   # DAS3 pron_teres_1, pron_teres_2
         # origin: humeral head only (pron_teres_1; the ulnar head pron_teres_2 is 22 % of the force); insertion: centroid of both
@@ -648,7 +651,7 @@ muscles:
           - {obstacle: radius_pronator}
   - name: supinator
     pcsa: 13.97   # sum of DAS3 Fmax 838 N (supinator_proximal, supinator_distal) / 60 N/cm2
-    # max_stress: 702.4   # strength fit, not applied (above): group forearm_rotators, 1.171 x 600 kPa
+    # max_stress: 702.1   # strength fit, not applied (above): group forearm_rotators, 1.170 x 600 kPa
     lines:
       - name: supinator_proximal   # DAS3 supinator_3, supinator_4, supinator_5
         # DAS3 supinator_3-5 (proximal fibres)
@@ -666,7 +669,7 @@ muscles:
           - {obstacle: radius_supinator}
   - name: anconeus
     pcsa: 6.03   # sum of DAS3 Fmax 362 N (5 elements) / 60 N/cm2
-    # max_stress: 414.0   # strength fit, not applied (above): group elbow_extensors, 0.690 x 600 kPa
+    # max_stress: 414.1   # strength fit, not applied (above): group elbow_extensors, 0.690 x 600 kPa
     lines:
       - name: anconeus   # DAS3 anconeus_1, anconeus_2, anconeus_3, anconeus_4, anconeus_5
         # no obstacle (as DAS3): its origin lies 8 mm from the hinge axis, inside any elbow cylinder

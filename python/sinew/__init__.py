@@ -295,7 +295,7 @@ class Model:
               hand_load: Optional[Sequence[float]] = None, hand_moment: Optional[Sequence[float]] = None,
               weights: Optional[bool] = None, stability: bool = True, cost: str = "sum_squares",
               exponent: Optional[float] = None, axes: Optional[Sequence[str]] = None,
-              seven_axes: bool = False, conoid: bool = False, balance_sc_y: bool = False,
+              seven_axes: bool = False, conoid: bool = True, balance_sc_y: bool = False,
               degrees: bool = True, strict: bool = False, check: bool = False) -> Solution:
         """Static optimisation at one posture, as ``sinew pose --torque/--hand-load``.
 
@@ -316,10 +316,12 @@ class Model:
                 the thorax pressing on the scapula at TS and AI), as ``sinew pose``; otherwise
                 :attr:`axes`.
             seven_axes: the seed's problem, torques about :attr:`axes` only (``--seven-axes``).
-            conoid: with the girdle balanced, hold the conoid ligament (``--conoid``): its
-                tension, >= 0, balances SC and AC about every axis with the contact.
-            balance_sc_y: with the girdle balanced but no ligament, balance SC.y (the
-                clavicle's protraction) as well (``--balance-sc-y``); by default SC carries it.
+            conoid: with the girdle balanced, hold the conoid ligament where the model has it
+                (the default; False is ``--no-conoid``): its tension, >= 0, balances SC and AC
+                about every axis with the contact.
+            balance_sc_y: with the girdle balanced but no ligament (``conoid=False``), balance
+                SC.y (the clavicle's protraction) as well (``--balance-sc-y``); otherwise SC
+                carries it.
             check: raise SolveError unless optimal.
 
         Raises:
@@ -358,7 +360,7 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
         hand_load: Optional[TableLike] = None, cost: str = "sum_squares", exponent: Optional[float] = None,
         axes: Optional[Sequence[str]] = None, lengths: bool = False, moment_arms: bool = False,
         reactions: bool = False, angles: str = "deg", threads: int = 0,
-        stability: bool = True, seven_axes: bool = False, conoid: bool = False, balance_sc_y: bool = False,
+        stability: bool = True, seven_axes: bool = False, conoid: bool = True, balance_sc_y: bool = False,
         as_frame: bool = False) -> Union[RunTable, Any]:
     """A whole motion through the engine, as ``sinew run``: the same columns and numbers.
 
@@ -374,7 +376,7 @@ def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,
         angles: unit of motion tables that do not declare one: "deg" (default) or "rad".
         threads: threads (0: every core); the results do not depend on it.
         stability, seven_axes, conoid, balance_sc_y: as :meth:`Model.solve`
-            (``--no-stability``, ``--seven-axes``, ``--conoid``, ``--balance-sc-y``); with a hand
+            (``--no-stability``, ``--seven-axes``, ``--no-conoid``, ``--balance-sc-y``); with a hand
             load the girdle is balanced on the
             thorax contact unless ``seven_axes`` or ``axes`` is given.
         as_frame: return a pandas DataFrame (``attrs["summary"]`` the summary).

@@ -265,7 +265,7 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   settings.cost = criterion.cost;
   settings.exponent = criterion.exponent;
   settings.stability = stability;
-  settings.girdle = girdle_balanced(model, seven_axes, axes_names.has_value(), balance_sc_y, conoid, false,
+  settings.girdle = girdle_balanced(model, seven_axes, axes_names.has_value(), balance_sc_y, !conoid, false,
                                     {call, "seven_axes", "axes", "balance_sc_y", "conoid"});
   settings.conoid = conoid;
   settings.balance_sc_y = balance_sc_y;
@@ -446,7 +446,7 @@ void bind_model(py::module_& m) {
            py::arg("torques") = std::map<std::string, double>{}, py::arg("hand_load") = py::none(),
            py::arg("hand_moment") = py::none(), py::arg("weights") = py::none(), py::arg("stability") = true,
            py::arg("cost") = "sum_squares", py::arg("exponent") = py::none(), py::arg("axes") = py::none(),
-           py::arg("seven_axes") = false, py::arg("balance_sc_y") = false, py::arg("conoid") = false,
+           py::arg("seven_axes") = false, py::arg("balance_sc_y") = false, py::arg("conoid") = true,
            py::arg("check") = false);
   m.def("load_model", &load, "Loads a YAML or .osim model file (sinew.load_model).", py::arg("path"));
   m.def("default_model", [] { return handle(load_default_model()); }, "The built-in default model.");

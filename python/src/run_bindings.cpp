@@ -79,7 +79,7 @@ py::tuple run(const ModelHandle& h, const py::object& motion_spec, const py::obj
     throw InputError(call, 0, "hand_load", "the model " + model.source_file + " has no hand (hand: {body, point}) for the load to act on");
   if (threads < 0) throw InputError(call, 0, "threads", "must be 0 (every core) or more");
   // The girdle in equilibrium, as `sinew run`.
-  const bool girdle = girdle_balanced(model, seven_axes, axes.has_value(), balance_sc_y, conoid, !torques_spec.is_none(),
+  const bool girdle = girdle_balanced(model, seven_axes, axes.has_value(), balance_sc_y, !conoid, !torques_spec.is_none(),
                                       {call, "seven_axes", "axes", "balance_sc_y", "conoid"});
 
   const Table motion_table = table_of("motion", motion_spec);
@@ -150,7 +150,7 @@ void bind_run(py::module_& m) {
         py::arg("exponent") = py::none(), py::arg("axes") = py::none(), py::arg("lengths") = false,
         py::arg("moment_arms") = false, py::arg("reactions") = false, py::arg("threads") = 0,
         py::arg("stability") = true, py::arg("seven_axes") = false, py::arg("balance_sc_y") = false,
-        py::arg("conoid") = false);
+        py::arg("conoid") = true);
 }
 
 }  // namespace sinew::python

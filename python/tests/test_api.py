@@ -117,12 +117,14 @@ def test_solve_types(model):
     assert [set(c) for c in s.thorax_contact] == [{"position", "normal", "force"}] * 2
     # The thorax pushes: each contact force points along its outward normal.
     assert all(c["force"] @ c["normal"] >= 0 for c in s.thorax_contact)
-    assert s.conoid is None  # the ligament only when asked
-    held = model.solve({"GH.z": 30.0}, hand_load=(0, -20, 0), conoid=True)
-    assert held.optimal and set(held.conoid) == {"origin", "insertion", "direction", "tension"}
-    assert held.conoid["tension"] >= -1e-9 and abs(np.linalg.norm(held.conoid["direction"]) - 1) < 1e-12
-    # With the ligament SC carries no moment about any axis.
-    assert np.abs(held.joint_reactions["SC"]["moment"]).max() < 1e-6
+    # The ligament is held by default: SC carries no moment about any axis.
+    assert set(s.conoid) == {"origin", "insertion", "direction", "tension"}
+    assert s.conoid["tension"] >= -1e-9 and abs(np.linalg.norm(s.conoid["direction"]) - 1) < 1e-12
+    assert np.abs(s.joint_reactions["SC"]["moment"]).max() < 1e-6
+    # Without it (--no-conoid) SC carries the moment about SC.y.
+    loose = model.solve({"GH.z": 30.0}, hand_load=(0, -20, 0), conoid=False)
+    assert loose.optimal and loose.conoid is None
+    assert np.abs(loose.joint_reactions["SC"]["moment"]).max() > 1.0
     assert s.ranges.shape == (na, 2) and (s.ranges[:, 0] <= s.ranges[:, 1]).all()
     assert s.requested.shape == (na,) and s.nearest is None and s.failing_axes == []
     assert ((s.activations >= 0) & (s.activations <= 1)).all()
@@ -182,7 +184,7 @@ def test_input_errors(model):
         (dict(hand_load=(0, -20, 0), exponent=2.0), "exponent", "has no exponent"),
         (dict(hand_load=(0, -20, 0), cost="sum_power"), "cost=sum_power", "needs exponent"),
         (dict(hand_load=(0, -20, 0), cost="stress", exponent=0.5), "exponent", "must be between"),
-        (dict(torques={"SC.y": 3.0}), "torques[SC.y]", "is not a constrained axis"),
+        (dict(torques={"SC.y": 3.0}, conoid=False), "torques[SC.y]", "is not a constrained axis"),
         (dict(torques={"GH.q": 3.0}), "torques[GH.q]", "unknown coordinate"),
         (dict(hand_load=(0, -20)), "hand_load", "needs 3 numbers"),
         (dict(torques={"UH": 1.0}, weights=False), "weights", "no hand_load"),
@@ -190,6 +192,7 @@ def test_input_errors(model):
         (dict(), "torques", "nothing to solve"),
         (dict(hand_load=(0, -20, 0), seven_axes=True, axes=["UH"]), "seven_axes", "give one of them"),
         (dict(hand_load=(0, -20, 0), seven_axes=True, balance_sc_y=True), "balance_sc_y", "leaves out"),
+        (dict(hand_load=(0, -20, 0), balance_sc_y=True), "balance_sc_y", "balances it already"),
     ]
     for kwargs, field, message in cases:
         with pytest.raises(sinew.InputError, match=message.replace("[", r"\[")) as e:

@@ -37,8 +37,10 @@ POSES = [
     ({}, [], dict(hand_load=(0, -500, 0)), ["--hand-load", "0,-500,0"]),  # infeasible
     ({"GH.z": 45.0}, ["--set", "GH.z=45"], dict(hand_load=(0, -20, 0), seven_axes=True),
      ["--hand-load", "0,-20,0", "--seven-axes"]),
-    ({"GH.z": 45.0}, ["--set", "GH.z=45"], dict(hand_load=(0, -20, 0), balance_sc_y=True),
-     ["--hand-load", "0,-20,0", "--balance-sc-y"]),
+    ({"GH.z": 45.0}, ["--set", "GH.z=45"], dict(hand_load=(0, -20, 0), conoid=False, balance_sc_y=True),
+     ["--hand-load", "0,-20,0", "--no-conoid", "--balance-sc-y"]),
+    ({"GH.z": 45.0}, ["--set", "GH.z=45"], dict(hand_load=(0, -20, 0), conoid=False),
+     ["--hand-load", "0,-20,0", "--no-conoid"]),
 ]
 
 
@@ -111,7 +113,7 @@ RUNS = [
     ("arm_raise.mot", "arm_raise_torques.sto", None, ["--cost", "stress"], dict(cost="stress")),
     ("arm_raise.mot", None, None, ["--lengths"], dict(lengths=True)),
     ("arm_raise.mot", None, "arm_raise_hand_load.csv", ["--seven-axes", "--no-stability"], dict(seven_axes=True, stability=False)),
-    ("arm_raise.mot", None, "arm_raise_hand_load.csv", ["--balance-sc-y", "--reactions"], dict(balance_sc_y=True, reactions=True)),
+    ("arm_raise.mot", None, "arm_raise_hand_load.csv", ["--no-conoid", "--balance-sc-y", "--reactions"], dict(conoid=False, balance_sc_y=True, reactions=True)),
     ("arm_raise.mot", None, "arm_raise_hand_load.csv", ["--axes", "SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR"], dict(axes=["SC.x", "SC.z", "GH.x", "GH.y", "GH.z", "UH", "UR"])),
 ]
 

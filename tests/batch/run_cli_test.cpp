@@ -67,10 +67,11 @@ TEST_F(RunCli, ExamplesRun) {
     EXPECT_EQ(t.columns.front(), "status");
     EXPECT_FALSE(*t.in_degrees);
   }
-  // With the hand load the girdle is in equilibrium: every frame solved, the thorax pushing.
+  // With the hand load the girdle is in equilibrium: every frame solved, the thorax pushing;
+  // without the ligament SC.y is left to the joint.
   const std::string out = (dir / "hand.sto").string();
   const CliRun r = cli("run --motion " + kExamples + "arm_raise.mot --hand-load " + kExamples +
-                       "arm_raise_hand_load.csv --out " + out);
+                       "arm_raise_hand_load.csv --out " + out + " --no-conoid");
   ASSERT_EQ(r.status, 0) << r.output;
   const Table t = read_table(out);
   const int ts = t.column_index("thorax_contact.TS"), ai = t.column_index("thorax_contact.AI");
@@ -90,15 +91,17 @@ TEST_F(RunCli, ExamplesRun) {
   EXPECT_EQ(cli("run --motion " + kExamples + "arm_raise.mot --hand-load " + kExamples + "arm_raise_hand_load.csv --out " +
                 (dir / "seed.sto").string() + " --seven-axes").status, 0);
   EXPECT_LT(read_table((dir / "seed.sto").string()).column_index("thorax_contact.TS"), 0);
-  // With the ligament SC and AC are balanced about every axis, and its tension is a column.
+  // By default the ligament is held: SC and AC are balanced about every axis (SC.y a torque
+  // column), and its tension is a column.
   const CliRun held = cli("run --motion " + kExamples + "arm_raise.mot --hand-load " + kExamples +
-                          "arm_raise_hand_load.csv --out " + (dir / "conoid.sto").string() + " --conoid");
+                          "arm_raise_hand_load.csv --out " + (dir / "conoid.sto").string());
   ASSERT_EQ(held.status, 0) << held.output;
   const Table c = read_table((dir / "conoid.sto").string());
   const int tension = c.column_index("conoid.tension");
   ASSERT_GE(tension, 0);
+  EXPECT_GE(c.column_index("SC.y.torque"), 0) << "SC.y balanced with the ligament";
   for (int f = 0; f < c.rows(); ++f) {
-    EXPECT_EQ(c.at(f, 0), 0.0) << "status at row " << f << " with --conoid";
+    EXPECT_EQ(c.at(f, 0), 0.0) << "status at row " << f << " with the ligament";
     EXPECT_GE(c.at(f, tension), -1e-6);  // N: >= 0 to the solver's tolerance
   }
   EXPECT_EQ(cli("run --motion " + kExamples + "arm_raise.mot --torques " + kExamples + "arm_raise_torques.sto --out " +

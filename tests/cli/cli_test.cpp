@@ -149,9 +149,10 @@ TEST(Cli, PoseHandLoadAndBadLoads) {
   EXPECT_EQ(ok.status, 0) << ok.output;
   EXPECT_NE(ok.output.find("optimal"), std::string::npos);
   EXPECT_EQ(run("pose --hand-load 0,-20").status, 1);
-  const CliRun free = run("pose --torque SC.y=3");  // the clavicle's protraction, left to SC
+  // Without the ligament the clavicle's protraction is left to SC.
+  const CliRun free = run("pose --torque SC.y=3 --no-conoid");
   EXPECT_EQ(free.status, 1);
-  EXPECT_NE(free.output.find("--balance-sc-y or --conoid"), std::string::npos) << free.output;
+  EXPECT_NE(free.output.find("drop --no-conoid"), std::string::npos) << free.output;
   EXPECT_EQ(run("pose --torque UH=8 --cost sum_sqares").status, 1);
   EXPECT_NE(run("pose --torque UH=8 --cost sum_sqares").output.find("did you mean 'sum_squares'"), std::string::npos);
 }
@@ -202,10 +203,10 @@ TEST(Cli, PoseReportsJointReactionsWithTheSolve) {
 
 TEST(Cli, PoseBalancesTheGirdleWithTheThoraxContact) {
   // By default the girdle is in equilibrium: the thorax presses on the scapula at TS and AI,
-  // and SC (but about SC.y, the clavicle's protraction) and AC carry no moment; with --conoid
-  // the ligament pulls the scapula towards the clavicle and SC carries none
+  // the conoid ligament pulls it towards the clavicle, and SC and AC carry no moment; with
+  // --no-conoid SC carries the moment about SC.y, the clavicle's protraction
   // (loads/girdle_equilibrium.hpp).
-  const CliRun r = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --conoid --json");
+  const CliRun r = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --json");
   ASSERT_EQ(r.status, 0) << r.output;
   const YAML::Node json = YAML::Load(r.output);
   const YAML::Node contact = json["thorax_contact"];
@@ -230,13 +231,13 @@ TEST(Cli, PoseBalancesTheGirdleWithTheThoraxContact) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(reactions[1]["moment"][k].as<double>(), 0.0, 1e-6) << "AC";
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(reactions[0]["moment"][k].as<double>(), 0.0, 1e-6) << "SC";
   // Without the ligament SC carries the moment about SC.y.
-  const CliRun loose = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --json");
+  const CliRun loose = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --no-conoid --json");
   ASSERT_EQ(loose.status, 0) << loose.output;
   const YAML::Node loose_json = YAML::Load(loose.output);
   EXPECT_FALSE(loose_json["conoid"]) << "no conoid key without the ligament";
   const YAML::Node sc_loose = loose_json["joint_reactions"][0]["moment"];
   EXPECT_GT(std::abs(sc_loose[0].as<double>()) + std::abs(sc_loose[1].as<double>()) + std::abs(sc_loose[2].as<double>()), 1.0);
-  const CliRun full = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --balance-sc-y --json");
+  const CliRun full = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --no-conoid --balance-sc-y --json");
   ASSERT_EQ(full.status, 0) << full.output;
   const YAML::Node sc = YAML::Load(full.output)["joint_reactions"][0];
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(sc["moment"][k].as<double>(), 0.0, 1e-6) << "SC with --balance-sc-y";
@@ -248,10 +249,15 @@ TEST(Cli, PoseBalancesTheGirdleWithTheThoraxContact) {
   // Conflicting or idle options are refused.
   EXPECT_EQ(run("pose --torque UH=5 --seven-axes --axes UH").status, 1);
   EXPECT_EQ(run("pose --torque UH=5 --seven-axes --balance-sc-y").status, 1);
-  EXPECT_EQ(run("pose --torque UH=5 --seven-axes --conoid").status, 1);
-  // A load the scapula cannot take on the thorax is named as a lift-off.
+  EXPECT_EQ(run("pose --torque UH=5 --seven-axes --no-conoid").status, 1);
+  // SC.y asked balanced while the ligament, which balances it, is held.
+  const CliRun twice = run("pose --set GH.z=30 --hand-load 0,-23.5,0 --balance-sc-y");
+  EXPECT_EQ(twice.status, 1);
+  EXPECT_NE(twice.output.find("--no-conoid"), std::string::npos) << twice.output;
+  // A load the scapula cannot take on the thorax is named as a lift-off (without the ligament,
+  // which holds this one).
   const CliRun lift = run("pose --hand-load -3,-40,-1 --set SC.z=5 --set SC.y=-60 --set SC.x=4 --set GH.z=61 "
-                          "--set GH.y=74 --set GH.x=114 --set UH=23 --set UR=-52");
+                          "--set GH.y=74 --set GH.x=114 --set UH=23 --set UR=-52 --no-conoid");
   EXPECT_EQ(lift.status, 2) << lift.output;
   EXPECT_NE(lift.output.find("the scapula would lift off the thorax"), std::string::npos) << lift.output;
 }

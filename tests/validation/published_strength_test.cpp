@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <random>
 #include <regex>
 #include <string>
 
@@ -15,6 +16,13 @@
 
 namespace sinew::validation {
 namespace {
+
+// Each fit is some 70 evaluations of the strength LPs (4 s; 30 s under the sanitizers).
+#ifdef __SANITIZE_ADDRESS__
+constexpr int kMovedStarts = 1;
+#else
+constexpr int kMovedStarts = 4;
+#endif
 
 const StrengthTest* find(const std::vector<StrengthTest>& tests, StrengthDirection d, double angle) {
   for (const StrengthTest& t : tests)
@@ -92,15 +100,28 @@ TEST(StrengthCalibration, TheModelFileRecordsTheFitAndNearStartsEndThere) {
   EXPECT_GE(after, before);
 
   // Gauss–Newton alone stopped where a step first failed, 6 % away in the scapular group's
-  // factor after a start moved by 1e-4; with the compass search after it, a start 10 % off in
-  // alternating directions must end within 1 % of the fit from DAS3's forces.
+  // factor after a start moved by 1e-4; with the compass search after it, starts drawn up to
+  // 15 % off in every factor must end within 2 % of the fit from DAS3's forces, at an
+  // objective within 0.1 % (measured: 0.07 % lower at most; the objective is that flat).
   const std::vector<StrengthGroup> groups = default_strength_groups();
-  std::vector<double> start(groups.size());
-  for (size_t g = 0; g < groups.size(); ++g) start[g] = c.factors[g] * (g % 2 ? 0.9 : 1.1);
-  const StrengthCalibration moved = calibrate_strength(model, groups, 12, start);
-  for (size_t g = 0; g < groups.size(); ++g)
-    EXPECT_NEAR(moved.factors[g], c.factors[g], 0.01 * c.factors[g]) << groups[g].name;
-  EXPECT_NEAR(moved.objective_after, c.objective_after, 1e-3 * c.objective_after);  // measured: 3.5e-4
+  std::mt19937 random(20261222);
+  for (int trial = 0; trial < kMovedStarts; ++trial) {
+    std::vector<double> start(groups.size());
+    for (size_t g = 0; g < groups.size(); ++g)
+      start[g] = c.factors[g] * (1.0 + 0.15 * (2.0 * static_cast<double>(random()) / random.max() - 1.0));
+    const StrengthCalibration moved = calibrate_strength(model, groups, 12, start);
+    for (size_t g = 0; g < groups.size(); ++g)  // measured: 1.3 % at most (forearm rotators)
+      EXPECT_NEAR(moved.factors[g], c.factors[g], 0.02 * c.factors[g]) << groups[g].name << ", start " << trial;
+    EXPECT_NEAR(moved.objective_after, c.objective_after, 1e-3 * c.objective_after) << "start " << trial;
+  }
+#ifndef __SANITIZE_ADDRESS__
+  // The fit is not the only minimum: a start 10 % off in alternating directions ends in a second
+  // one, the scapular factor near 0.89 instead of 1.20 (docs/validation.md "Calibration"). The
+  // fit the file records must be the lower.
+  std::vector<double> alternating(groups.size());
+  for (size_t g = 0; g < groups.size(); ++g) alternating[g] = c.factors[g] * (g % 2 ? 0.9 : 1.1);
+  EXPECT_GE(calibrate_strength(model, groups, 12, alternating).objective_after, c.objective_after * (1.0 - 1e-4));
+#endif
   EXPECT_THROW(calibrate_strength(model, groups, 12, {1.0}), std::invalid_argument);
 }
 

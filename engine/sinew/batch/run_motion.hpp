@@ -47,10 +47,10 @@ struct RunSettings {
   double exponent = 2.0;          // p of sum_power, n of stress
   // As `sinew pose` (optimisation/static_optimisation.hpp), where the model and the criterion
   // allow: the girdle in equilibrium with the thorax contact (with a hand load; torques from a
-  // file keep their own axes), the conoid ligament held if asked (without it SC.y balanced too
-  // if asked), glenohumeral stability.
+  // file keep their own axes), the conoid ligament held unless left out (without it SC.y
+  // balanced too if asked), glenohumeral stability.
   bool girdle = true;
-  bool conoid = false;                  // the conoid ligament held (the model has it)
+  bool conoid = true;                   // the conoid ligament held (where the model has it)
   bool balance_sc_y = false;
   bool stability = true;
   const std::atomic<bool>* cancel = nullptr;  // set (e.g. by SIGINT) to stop early

@@ -4,7 +4,7 @@
 // with the thorax pressing on the scapula at the two guide points (TS, AI), as the Delft shoulder
 // model (van der Helm 1994, J Biomech 27:551) and DAS3 (Chadwick et al. 2014, IEEE TBME 61:1947)
 // hold it: a force f_k >= 0 along the thorax ellipsoid's outward normal n_k at guide point p_k;
-// and, when asked and the model has it (Model::scapulothoracic.conoid), the conoid ligament pulling the
+// and, where the model has it (Model::scapulothoracic.conoid) and unless left out, the conoid ligament pulling the
 // scapula towards the clavicle with a tension t >= 0 along its line, as AnyBody holds it (a
 // reaction of unknown size; DAS3 makes it a spring, reference/shoulder_data.md §6). These are the
 // girdle's supports. The seed balances SC about x and z only and leaves the AC moments out.
@@ -15,14 +15,13 @@
 // 200 random postures of the default model with 2.4 kg and a random hand load (15 N per axis),
 // 62 are solvable with all six balanced, 177 with SC.x free, 176 with SC.y free, 177 with the
 // seed's seven axes (girdle_equilibrium_test.cpp, SolvedGirdleClosesBodyByBody, prints them).
-// SC.y stays free by default, as in the seed's problem (whose clavicle frame has y along the
-// clavicle, so there it was the axial rotation): freeing SC.x instead holds as many postures but
-// moves the strength calibration recorded in the model file (the deltoid and cuff factor's fit
-// by 4.6 %), so that change waits for a refit.
+// Without the ligament SC.y stays free, as in the seed's problem (whose clavicle frame has y
+// along the clavicle, so there it was the axial rotation).
 //
 // The ligament joins the clavicle to the scapula, so it adds nothing to the SC equations (an SC
 // rotation moves both its ends together) and enters the AC ones. With it all six are balanced:
-// 177 of the same 200 postures are solvable, the ligament pulling up to 472 N.
+// 177 of the same 200 postures are solvable, the ligament pulling up to 472 N; so it is held by
+// default (optimisation/static_optimisation.hpp).
 //
 // Each support s adds b_cs N·m per N to the generalised force of every balanced girdle
 // coordinate c: n_k · v_c(p_k) for a contact force (v_c the coordinate's motion,

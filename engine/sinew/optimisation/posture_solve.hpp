@@ -44,7 +44,7 @@ struct PostureSolveOptions {
   bool stability = true;      // glenohumeral stability where the model has a glenoid
   bool girdle = true;         // the girdle in equilibrium (asked: the model has the contact, and
                               // neither the seed's seven axes nor other axes were asked for)
-  bool conoid = false;        // with the girdle: the conoid ligament held (the model has it)
+  bool conoid = true;         // with the girdle: the conoid ligament held where the model has it
   bool balance_sc_y = false;  // with the girdle but no ligament: balance SC.y as well
   std::vector<int> axes;      // the constrained axes when the girdle is not balanced
 };

@@ -9,7 +9,7 @@
 
 namespace sinew {
 
-bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool conoid,
+bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool no_conoid,
                      bool torque_series, const GirdleOptionNames& names) {
   if (seven_axes && axes_given)
     throw InputError(names.source, 0, names.seven_axes,
@@ -23,14 +23,18 @@ bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool 
   if (balance_sc_y && !balanced)
     throw InputError(names.source, 0, names.balance_sc_y,
                      "balances SC.y within the girdle's equilibrium, which " + leaves_out + " leaves out");
-  if (conoid && !balanced)
-    throw InputError(names.source, 0, names.conoid,
-                     "holds the conoid ligament within the girdle's equilibrium, which " + leaves_out + " leaves out");
-  if (conoid && !model.scapulothoracic.conoid.enabled)
-    throw InputError(names.source, 0, names.conoid,
-                     "the model " + model.source_file + " has no conoid ligament (scapulothoracic.conoid) to hold");
-  if (torque_series && (seven_axes || balance_sc_y || conoid))
-    throw InputError(names.source, 0, seven_axes ? names.seven_axes : balance_sc_y ? names.balance_sc_y : names.conoid,
+  if (no_conoid && !balanced)
+    throw InputError(names.source, 0, names.no_conoid,
+                     "leaves the conoid ligament out of the girdle's equilibrium, which " + leaves_out + " leaves out");
+  if (no_conoid && !model.scapulothoracic.conoid.enabled)
+    throw InputError(names.source, 0, names.no_conoid,
+                     "the model " + model.source_file + " has no conoid ligament (scapulothoracic.conoid) to leave out");
+  if (balance_sc_y && balanced && model.scapulothoracic.conoid.enabled && !no_conoid)
+    throw InputError(names.source, 0, names.balance_sc_y,
+                     "balances SC.y without the conoid ligament, and the ligament, held by default, "
+                     "balances it already: leave it out first (" + names.no_conoid + ")");
+  if (torque_series && (seven_axes || balance_sc_y || no_conoid))
+    throw InputError(names.source, 0, seven_axes ? names.seven_axes : balance_sc_y ? names.balance_sc_y : names.no_conoid,
                      "torques from a file are solved about their own axes; the girdle's equilibrium is for a hand load");
   return balanced;
 }
@@ -53,10 +57,10 @@ StaticOptimisation make_static_optimisation(const Model& model, const Data& data
   const bool stability = settings.stability && model.glenoid.enabled;
   std::optional<GirdleEquilibrium> equilibrium;
   if (girdle) {
-    // Without the ligament SC.y stays free unless asked, as in the seed's problem: the seed's
+    // The ligament held where the model has it (the default), SC and AC are balanced about every
+    // axis. Without it SC.y stays free unless asked, as in the seed's problem: the seed's
     // clavicle frame has y along the clavicle, so the seed freed the axial rotation; in these
-    // frames that is SC.x, and SC.y the protraction (loads/girdle_equilibrium.hpp says why the
-    // default is kept).
+    // frames that is SC.x, and SC.y the protraction (loads/girdle_equilibrium.hpp).
     const bool conoid = settings.conoid && model.scapulothoracic.conoid.enabled;
     const int free = conoid || settings.balance_sc_y ? -1 : model.coordinate_index("SC.y");
     equilibrium = make_girdle_equilibrium(model, data, 0, free, conoid);

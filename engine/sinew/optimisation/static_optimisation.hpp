@@ -32,7 +32,7 @@ struct StaticOptimisationSettings {
   std::vector<int> axes;                // explicit constrained axes (no girdle equilibrium then);
                                         // empty: the girdle's rows, or the seed's axes
   bool girdle = true;                   // the girdle in equilibrium, where the model has the contact
-  bool conoid = false;                  // with it, the conoid ligament's tension a support, where the
+  bool conoid = true;                   // with it, the conoid ligament's tension a support, where the
                                         // model has the ligament: SC and AC then balanced about every axis
   bool balance_sc_y = false;            // with it but without the ligament, SC.y (the clavicle's
                                         // protraction, which the seed's problem leaves free) balanced too
@@ -40,19 +40,20 @@ struct StaticOptimisationSettings {
 };
 
 // How a client names the girdle's options in its messages (the command line: "--seven-axes",
-// "--axes", "--balance-sc-y", "--conoid"; Python: "seven_axes", ...), and where they came from.
+// "--axes", "--balance-sc-y", "--no-conoid"; Python: "seven_axes", ..., "conoid"), and where they came from.
 struct GirdleOptionNames {
   std::string source;  // InputError's file ("" for the command line, "solve()" ...)
-  std::string seven_axes, axes, balance_sc_y, conoid;
+  std::string seven_axes, axes, balance_sc_y, no_conoid;
 };
 
 // Whether the girdle is balanced for these options on this model: where it has the contact,
 // unless the seed's axes or other axes are asked for. Throws InputError naming the option when
 // the options contradict each other (seven axes and axes), change nothing (seven axes on a model
-// without the contact; SC.y or the conoid without the girdle; the
-// conoid on a model without one), or meet torques from a file, which keep their own axes
-// (`torque_series`).
-bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool conoid,
+// without the contact; SC.y or leaving out the conoid without the girdle; leaving out the
+// conoid on a model without one; SC.y with the ligament held, which balances it already), or
+// meet torques from a file, which keep their own axes (`torque_series`). `no_conoid`: the
+// ligament, held by default where the model has it, asked to be left out.
+bool girdle_balanced(const Model& model, bool seven_axes, bool axes_given, bool balance_sc_y, bool no_conoid,
                      bool torque_series, const GirdleOptionNames& names);
 
 struct StaticOptimisation {
