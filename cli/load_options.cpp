@@ -31,7 +31,7 @@ void LoadOptions::add_equilibrium_to(CLI::App& command) {
                    "default when the model has a glenoid)");
   seven_axes_option = command.add_flag(
       "--seven-axes", seven_axes,
-      "The seed's problem: torques about SC.x, SC.z, GH.x, GH.y, GH.z, UH and UR only, with neither the AC "
+      "The seed's problem: torques about SC.z, SC.y, GH.x, GH.y, GH.z, UH and UR only, with neither the AC "
       "moments nor the thorax's contact on the scapula (default: the whole girdle in equilibrium)");
   no_conoid_option = command.add_flag(
       "--no-conoid", no_conoid,
@@ -46,7 +46,7 @@ void LoadOptions::add_equilibrium_to(CLI::App& command) {
 
 void LoadOptions::add_axes_to(CLI::App& command) {
   axes_option = command.add_option("--axes", axes, "Constrained joint axes (default: the whole girdle in equilibrium, or with --seven-axes "
-                               "SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR)");
+                               "SC.z,SC.y,GH.x,GH.y,GH.z,UH,UR)");
 }
 
 void LoadOptions::add_cost_to(CLI::App& command) {

@@ -27,7 +27,7 @@ struct LoadOptions {
   const CLI::Option* no_conoid_option = nullptr;
   bool balance_sc_y = false;         // --balance-sc-y: SC.y (the clavicle's protraction) balanced too
   const CLI::Option* balance_sc_y_option = nullptr;
-  std::string axes;                  // "SC.x,SC.z,..." (default: the seed's)
+  std::string axes;                  // "SC.z,SC.y,..." (default: the seed's)
   std::string cost = "sum_squares";
   double exponent = 0.0;             // p of sum_power, n of stress, when --exponent is given
   const CLI::Option* axes_option = nullptr;

@@ -22,7 +22,7 @@ def test_model_description(model):
     assert [c.name for c in coords if c.driver == "user"] == model.user_coordinates
     lines = model.lines
     assert all(isinstance(l, sinew.Line) and l.max_force > 0 for l in lines)
-    assert model.axes == ["SC.x", "SC.z", "GH.x", "GH.y", "GH.z", "UH", "UR"]
+    assert model.axes == ["SC.z", "SC.y", "GH.x", "GH.y", "GH.z", "UH", "UR"]
     assert model.has_hand and model.has_glenoid
     assert len(model.bodies) > 0 and len(model.joints) > 0
 
@@ -112,7 +112,7 @@ def test_solve_types(model):
     assert isinstance(s, sinew.Solution) and isinstance(s.evaluation, sinew.Evaluation)
     assert s.status == "optimal" and s.optimal and s.stability and s.girdle and s.cost == "sum_squares"
     na, nl = len(s.axes), len(model.lines)
-    assert set(model.axes) - {"SC.x", "SC.z"} <= set(s.axes)  # the girdle's rows and the arm's axes
+    assert set(model.axes) - {"SC.z", "SC.y"} <= set(s.axes)  # the girdle's rows and the arm's axes
     assert s.activations.shape == (nl,) and s.forces.shape == (nl,)
     assert [set(c) for c in s.thorax_contact] == [{"position", "normal", "force"}] * 2
     # The thorax pushes: each contact force points along its outward normal.

@@ -172,7 +172,7 @@ TEST_F(RunCli, InfeasibleFramesAreWrittenAndExitTwoAsPoseDoes) {
                                   "0\t10\t-30\t25\t40\t10\t20\t90\t0\n"
                                   "0.5\t20\t-25\t20\t70\t-20\t60\t30\t45\n");
   // Frame 2 asks the elbow for 500 N·m, which `sinew pose --torque UH=500` finds infeasible.
-  const std::string torques = file("torques.csv", "time,SC_x,SC_z,GH_x,GH_y,GH_z,UH,UR\n0,0,0,0,0,0,5,0\n0.5,0,0,0,0,0,500,0\n");
+  const std::string torques = file("torques.csv", "time,SC_z,SC_y,GH_x,GH_y,GH_z,UH,UR\n0,0,0,0,0,0,5,0\n0.5,0,0,0,0,0,500,0\n");
   const std::string out = (dir / "out.csv").string();
   const CliRun r = cli("run --motion " + motion + " --torques " + torques + " --out " + out);
   EXPECT_EQ(r.status, 2) << r.output;
@@ -217,7 +217,7 @@ TEST_F(RunCli, DegreesInARadiansTable) {
 }
 
 TEST_F(RunCli, TorquesAtOtherTimes) {
-  const std::string torques = file("t.sto", "t\nendheader\ntime\tSC_x\tSC_z\tGH_x\tGH_y\tGH_z\tUH\tUR\n0\t0\t0\t0\t0\t0\t1\t0\n");
+  const std::string torques = file("t.sto", "t\nendheader\ntime\tSC_z\tSC_y\tGH_x\tGH_y\tGH_z\tUH\tUR\n0\t0\t0\t0\t0\t0\t1\t0\n");
   const CliRun r = cli("run --motion " + kExamples + "arm_raise.mot --torques " + torques + " --out " + (dir / "o.sto").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find(torques + ":4: field 'time'"), std::string::npos) << r.output;

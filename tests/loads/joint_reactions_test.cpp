@@ -237,8 +237,9 @@ TEST(JointReactions, SolvedTorquesLeaveNoMomentAboutTheConstrainedAxes) {
       EXPECT_NEAR(axial, expected - s.torque_residual[static_cast<Eigen::Index>(k)], 1e-9) << model.coordinates[c].name;
       EXPECT_NEAR(axial, expected, 1e-6) << model.coordinates[c].name;
     }
-    // The joint does carry a moment about the axes no muscle was asked to balance (SC.y, AC).
-    EXPECT_GT(std::abs(data.coordinate_motion[model.coordinate_index("SC.y")].angular.dot(r.joints[0].moment)), 0.1);
+    // The joint does carry a moment about the axis no muscle was asked to balance (SC.x, the
+    // clavicle's axial rotation, which the seed's problem leaves free).
+    EXPECT_GT(std::abs(data.coordinate_motion[model.coordinate_index("SC.x")].angular.dot(r.joints[0].moment)), 0.1);
   }
 }
 

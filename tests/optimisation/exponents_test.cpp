@@ -41,7 +41,10 @@ double kkt_error(const Eigen::MatrixXd& A, const Eigen::VectorXd& w, double p, c
     const double scale = std::abs(g) + A.col(i).cwiseAbs().dot(lambda.cwiseAbs());
     const double z = g - A.col(i).dot(lambda);
     const double product = z > 0.0 ? z * a[i] : -z * (1.0 - a[i]);
-    if (scale > 0.0) worst = std::max(worst, product / scale);
+    // A muscle whose every term is below the smallest normal double cannot be judged in these
+    // units: at p = 25 the multipliers of rows the load does not reach (the SC rows under an
+    // elbow torque) are 1e-319 of the largest cost term, and its gradient p a^(p-1) underflows.
+    if (scale >= std::numeric_limits<double>::min()) worst = std::max(worst, product / scale);
   }
   return worst;
 }

@@ -61,8 +61,8 @@ TEST(Loads, TheSeedsSevenAxesAreConstrainedAtFirst) {
   const Model& m = doc.model;
   int count = 0;
   for (bool on : doc.settings.constrained) count += on;
-  EXPECT_EQ(count, 7);  // SC about x and z, GH about x, y, z, UH, UR (SPEC §4)
-  EXPECT_FALSE(doc.settings.constrained[m.coordinate_index("SC.y")]);
+  EXPECT_EQ(count, 7);  // SC's elevation and protraction, GH about x, y, z, UH, UR (SPEC §4)
+  EXPECT_FALSE(doc.settings.constrained[m.coordinate_index("SC.x")]);  // the clavicle's axial rotation
   EXPECT_TRUE(doc.settings.constrained[m.coordinate_index("UR")]);
 }
 

@@ -234,7 +234,7 @@ TEST(BackgroundRun, TakesTorquesOrAHandLoadFromAFileAsSinewRunDoes) {
   const fs::path dir = work_dir();
   const int frames = 30;
   write(dir / "motion.csv", motion_csv(frames, 0.02, 1.0));
-  std::string hand = "time,force.x,force.y,force.z\n", torques = "time,SC.x,SC.z,GH.x,GH.y,GH.z,UH,UR\n";
+  std::string hand = "time,force.x,force.y,force.z\n", torques = "time,SC.z,SC.y,GH.x,GH.y,GH.z,UH,UR\n";
   for (int f = 0; f < frames; ++f) {
     hand += std::to_string(f * 0.02) + ",0," + std::to_string(-5.0 - 0.5 * f) + ",2\n";
     torques += std::to_string(f * 0.02) + ",0,0,0,0," + std::to_string(0.2 * f) + "," + std::to_string(0.1 * f) + ",0\n";

@@ -7,9 +7,14 @@ namespace sinew {
 
 std::vector<int> default_constrained_axes(const Model& model) {
   std::vector<int> axes;
-  // The seed's seven axes on a model with the scapulothoracic solve (SC.y is left free, seed ch. 3).
+  // The seed's seven axes on a model with the scapulothoracic solve (seed ch. 3): SC about its x
+  // and z, GH about all three, UH, UR. The seed's SC frame has x forward, y to the left and z up,
+  // and its clavicle's y runs from SC to AC, so it balances the clavicle's elevation (x, the
+  // shrug) and protraction (z) and leaves its axial rotation (y) free. In this model's frames
+  // (x lateral, y up, z posterior) those are SC.z and SC.y; SC.x is the axial rotation
+  // (loads/girdle_equilibrium.hpp, clavicle_axial_coordinate).
   if (model.scapulothoracic.enabled)
-    for (const char* name : {"SC.x", "SC.z", "GH.x", "GH.y", "GH.z", "UH", "UR"}) {
+    for (const char* name : {"SC.z", "SC.y", "GH.x", "GH.y", "GH.z", "UH", "UR"}) {
       const int c = model.coordinate_index(name);
       if (c >= 0) axes.push_back(c);
     }
