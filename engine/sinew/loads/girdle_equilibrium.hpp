@@ -13,10 +13,10 @@
 // the clavicle's SC-to-AC line at the default posture, SC.y's 86 deg: SC.y is the protraction).
 // Without the ligament the muscles and the contact can seldom hold all six girdle moments: over
 // 200 random postures of the default model with 2.4 kg and a random hand load (15 N per axis),
-// 62 are solvable with all six balanced, 177 with SC.x free, 176 with SC.y free, 177 with the
+// 62 are solvable with all six balanced, 177 with SC.x free, 176 with SC.y free, 178 with the
 // seed's seven axes (girdle_equilibrium_test.cpp, SolvedGirdleClosesBodyByBody, prints them).
-// Without the ligament SC.y stays free, as in the seed's problem (whose clavicle frame has y
-// along the clavicle, so there it was the axial rotation).
+// Without the ligament SC.y, the protraction, stays free (the seed's problem frees SC.x, the
+// axial rotation, instead: its clavicle frame has y along the clavicle).
 //
 // The ligament joins the clavicle to the scapula, so it adds nothing to the SC equations (an SC
 // rotation moves both its ends together) and enters the AC ones. With it all six are balanced:

@@ -58,9 +58,8 @@ StaticOptimisation make_static_optimisation(const Model& model, const Data& data
   std::optional<GirdleEquilibrium> equilibrium;
   if (girdle) {
     // The ligament held where the model has it (the default), SC and AC are balanced about every
-    // axis. Without it SC.y stays free unless asked, as in the seed's problem: the seed's
-    // clavicle frame has y along the clavicle, so the seed freed the axial rotation; in these
-    // frames that is SC.x, and SC.y the protraction (loads/girdle_equilibrium.hpp).
+    // axis. Without it SC.y, the protraction, stays free unless asked; the seed's problem frees
+    // SC.x, the axial rotation, instead (loads/girdle_equilibrium.hpp counts both).
     const bool conoid = settings.conoid && model.scapulothoracic.conoid.enabled;
     const int free = conoid || settings.balance_sc_y ? -1 : model.coordinate_index("SC.y");
     equilibrium = make_girdle_equilibrium(model, data, 0, free, conoid);
