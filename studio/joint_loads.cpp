@@ -111,6 +111,13 @@ int append_joint_loads(const Document& doc, TubeBatch& batch) {
         append_arrow(batch, s.contact.points[k], s.contact.forces[k], kThoraxContactColour);
         ++arrows;
       }
+  const LigamentPull& conoid = s.contact.conoid;
+  if (s.has_contact && conoid.insertion_body >= 0 && conoid.tension >= kNoForce) {
+    append_tube(batch, {conoid.insertion, conoid.origin}, kLigamentRadius, kConoidColour, -1);
+    append_arrow(batch, conoid.insertion + arrow_length(conoid.tension) * conoid.direction,
+                 conoid.tension * conoid.direction, kConoidColour);
+    ++arrows;
+  }
   return arrows;
 }
 

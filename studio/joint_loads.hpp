@@ -1,8 +1,9 @@
 #pragma once
 // The joint loads of an optimal solve drawn as arrows (SPEC §10, "the shoulder in
 // equilibrium"): the humeral head's push on the glenoid with DAS3's cone of stable directions
-// (loads/joint_reactions.hpp, GlenoidLoad), and the thorax's push on the scapula at TS and AI
-// (ThoraxContact). All of it goes into one TubeBatch, drawn with one call. No OpenGL here.
+// (loads/joint_reactions.hpp, GlenoidLoad), the thorax's push on the scapula at TS and AI and
+// the conoid ligament's pull (ThoraxContact). All of it goes into one TubeBatch, drawn with one
+// call. No OpenGL here.
 #include <vector>
 
 #include <Eigen/Core>
@@ -27,6 +28,8 @@ inline constexpr int kGlenoidConeGenerators = 8;    // lines from apex to rim
 inline const Eigen::Vector4f kInsideConeColour(0.15f, 0.95f, 0.35f, 1.0f);
 inline const Eigen::Vector4f kOutsideConeColour(1.0f, 0.12f, 0.12f, 1.0f);
 inline const Eigen::Vector4f kThoraxContactColour(1.0f, 0.55f, 0.0f, 1.0f);
+inline const Eigen::Vector4f kConoidColour(0.8f, 0.35f, 1.0f, 1.0f);
+inline constexpr double kLigamentRadius = 0.0012;  // m, the conoid ligament's line
 inline const Eigen::Vector4f kGlenoidConeColour(0.85f, 0.85f, 0.95f, 1.0f);
 
 // m: the drawn length of an arrow for a force of `newtons`.
@@ -50,6 +53,8 @@ Vec3 glenoid_centre(const Model& model, const Data& data);
 // apex lies inside the drawn cone exactly when its force is inside DAS3's.
 void append_glenoid_cone(TubeBatch& batch, const Model& model, const Data& data, const Eigen::Vector4f& colour);
 
+// A pull is drawn as an arrow that starts at the point it pulls on: the conoid ligament's on the
+// scapula, along the ligament, which is drawn as a thin line from insertion to origin.
 // Every load of the document's last optimal solve (nothing otherwise). Returns the arrows drawn.
 int append_joint_loads(const Document& doc, TubeBatch& batch);
 

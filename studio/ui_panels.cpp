@@ -61,6 +61,8 @@ void joint_loads_view(Editor& editor) {
   }
   if (sol.has_contact)
     ImGui::Text("thorax on scapula: TS %.0f N, AI %.0f N", sol.contact.forces[0].norm(), sol.contact.forces[1].norm());
+  if (sol.has_contact && sol.contact.conoid.insertion_body >= 0)
+    ImGui::Text("conoid ligament: %.0f N", sol.contact.conoid.tension);
 }
 
 void view_section(Editor& editor, PanelState& st) {

@@ -145,14 +145,30 @@ TEST(JointLoads, TheStudioSolvesWhatSinewPoseSolves) {
   EXPECT_LT((pose.reactions().glenoid.force - doc.solve.glenoid.force).norm(), 1e-3);
   for (int k = 0; k < 2; ++k)
     EXPECT_LT((pose.contact()->forces[k] - doc.solve.contact.forces[k]).norm(), 1e-3) << k;
+  const LigamentPull& conoid = doc.solve.contact.conoid;
+  EXPECT_NEAR(pose.contact()->conoid.tension, conoid.tension, 1e-3);
+  EXPECT_GT(conoid.tension, 1.0) << "the ligament, held by default, pulls at this posture (measured: 36 N)";
 
-  // The scene: an arrow for GH and for each pressing guide point, GH's coloured by the cone test.
+  // The scene: an arrow for GH, for each pressing guide point and for the ligament's pull, GH's
+  // coloured by the cone test; the ligament's arrow starts on the scapula and points along it.
   const Scene s = build_scene(doc);
   const int pressing = (doc.solve.contact.forces[0].norm() >= 1e-3) + (doc.solve.contact.forces[1].norm() >= 1e-3);
-  EXPECT_EQ(s.arrow_count, 1 + pressing) << "GH " << doc.solve.glenoid.force.transpose() << " N, TS "
-                                         << doc.solve.contact.forces[0].transpose() << ", AI "
-                                         << doc.solve.contact.forces[1].transpose();
+  EXPECT_EQ(s.arrow_count, 1 + pressing + 1) << "GH " << doc.solve.glenoid.force.transpose() << " N, TS "
+                                             << doc.solve.contact.forces[0].transpose() << ", AI "
+                                             << doc.solve.contact.forces[1].transpose() << ", conoid "
+                                             << conoid.tension << " N";
   EXPECT_GE(pressing, 1) << "the thorax holds the scapula up against the arm's pull";
+  EXPECT_NEAR((conoid.origin - conoid.insertion).normalized().dot(conoid.direction), 1.0, 1e-12);
+  int ligament = 0;
+  Vec3 nearest_insertion(1e9, 1e9, 1e9);
+  for (std::size_t i = 0; i < s.loads.vertex_count(); ++i)
+    if (Eigen::Map<const Eigen::Vector4f>(&s.loads.vertices[i * kTubeVertexFloats + 6]).isApprox(kConoidColour)) {
+      ++ligament;
+      const Vec3 p = Eigen::Map<const Eigen::Vector3f>(&s.loads.vertices[i * kTubeVertexFloats]).cast<double>();
+      if ((p - conoid.insertion).norm() < (nearest_insertion - conoid.insertion).norm()) nearest_insertion = p;
+    }
+  EXPECT_GT(ligament, 0);
+  EXPECT_LT((nearest_insertion - conoid.insertion).norm(), 2 * kArrowHeadRadius) << "drawn from the scapula";
   ASSERT_FALSE(s.loads.indices.empty());
   const Eigen::Vector4f expected = doc.solve.glenoid.inside ? kInsideConeColour : kOutsideConeColour;
   int coloured = 0;
