@@ -20,6 +20,24 @@ constexpr float kTorqueSliderRange = 30.f;  // N·m either way when no feasible 
 constexpr float kHandLoadRange = 200.f;     // N per component
 const ImVec4 kWarning(1.0f, 0.45f, 0.35f, 1.0f);
 
+// Why a coordinate has no slider.
+const char* driver_label(CoordinateDriver d) {
+  switch (d) {
+    case CoordinateDriver::user: return "set";
+    case CoordinateDriver::scapulothoracic: return "scapula solve";
+    case CoordinateDriver::coupled: return "coupled";
+    case CoordinateDriver::locked: return "locked";
+  }
+  return "?";
+}
+
+// The posing keys (interaction.cpp) name the default model's joints.
+bool posing_keys_apply(const Model& m) {
+  for (const char* joint : {"SC", "GH", "UH", "UR"})
+    if (m.joint_index(joint) < 0) return false;
+  return true;
+}
+
 const char* scapula_status(ScapulothoracicStatus s) {
   switch (s) {
     case ScapulothoracicStatus::disabled: return "no contact";
@@ -103,24 +121,29 @@ void view_section(Editor& editor, PanelState& st) {
 void posture_section(Editor& editor) {
   const Document& doc = editor.document();
   const Model& m = doc.model;
-  ImGui::TextDisabled("hold q/w/e/r + drag: SC/GH/UH/UR");
+  if (posing_keys_apply(m)) ImGui::TextDisabled("hold q/w/e/r + drag: SC/GH/UH/UR");
   for (int i = 0; i < int(m.coordinates.size()); ++i) {
     const Coordinate& c = m.coordinates[i];
     ImGui::PushID(i);
+    // Angles in degrees, lengths in metres (an OpenSim model's translations), as on the command line.
+    const bool angle = c.motion == CoordinateMotion::rotational;
+    const double unit = angle ? kDeg : 1.0;
     if (c.driver != CoordinateDriver::user) {
-      ImGui::Text("%-5s %7.1f deg  (scapula solve)", c.name.c_str(), doc.data.q[i] / kDeg);
+      ImGui::Text(angle ? "%-5s %7.1f deg  (%s)" : "%-5s %7.4f m  (%s)", c.name.c_str(), doc.data.q[i] / unit,
+                  driver_label(c.driver));
       ImGui::PopID();
       continue;
     }
-    float v = float(doc.posture[i] / kDeg);
+    const char* format = angle ? "%.1f" : "%.4f";
+    float v = float(doc.posture[i] / unit);
     ImGui::SetNextItemWidth(150);
-    bool changed = ImGui::SliderFloat("##s", &v, float(c.lower / kDeg), float(c.upper / kDeg), "%.1f");
-    live(editor, "set " + c.name, changed, [&] { editor.set_coordinate(i, v * kDeg); });
+    bool changed = ImGui::SliderFloat("##s", &v, float(c.lower / unit), float(c.upper / unit), format);
+    live(editor, "set " + c.name, changed, [&] { editor.set_coordinate(i, v * unit); });
     ImGui::SameLine();
     ImGui::SetNextItemWidth(62);
-    float typed = float(doc.posture[i] / kDeg);
-    if (ImGui::InputFloat("##n", &typed, 0, 0, "%.1f", ImGuiInputTextFlags_EnterReturnsTrue))
-      editor.set_coordinate(i, typed * kDeg);  // clamped to the limits by the action
+    float typed = float(doc.posture[i] / unit);
+    if (ImGui::InputFloat("##n", &typed, 0, 0, format, ImGuiInputTextFlags_EnterReturnsTrue))
+      editor.set_coordinate(i, typed * unit);  // clamped to the limits by the action
     ImGui::SameLine();
     ImGui::TextUnformatted(c.name.c_str());
     if (doc.data.limit_report[i] != LimitReport::within) {
@@ -313,7 +336,7 @@ void draw_controls(Editor& editor, PanelState& st, int window_height) {
   ImGui::Text("engine %.1f us/evaluation   %.0f fps", st.engine_seconds_smoothed * 1e6, st.fps);
   if (doc.ranges_worker && doc.ranges_seconds > 0)
     ImGui::TextDisabled("feasible ranges %.0f us, on a worker", doc.ranges_seconds * 1e6);
-  ImGui::Text("scapula: %s", scapula_status(doc.data.scapulothoracic.status));
+  if (doc.model.scapulothoracic.enabled) ImGui::Text("scapula: %s", scapula_status(doc.data.scapulothoracic.status));
   view_section(editor, st);
   // Closed at first, so that the posture and loads keep their place; opened by a message.
   if (st.show_motion_section) ImGui::SetNextItemOpen(true), st.show_motion_section = false;
