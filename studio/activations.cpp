@@ -31,9 +31,9 @@ void required_torques(Document& doc) {
   tau.setZero(static_cast<int>(doc.model.coordinates.size()));
   HandLoad hand;
   if (doc.loads.use_hand_load) hand.force = doc.loads.hand_force;
-  if (doc.loads.use_hand_load || doc.settings.segment_weights)
-    static_torques(doc.model, doc.data, hand, doc.settings.segment_weights, tau);
-  if (!doc.loads.use_hand_load) tau += doc.loads.torque;
+  // As `sinew pose`: the weights join a hand load; requested torques stand alone.
+  if (doc.loads.use_hand_load) static_torques(doc.model, doc.data, hand, doc.settings.segment_weights, tau);
+  else tau += doc.loads.torque;
 }
 
 SolveStatus from_engine(sinew::SolveStatus s) {
@@ -102,13 +102,13 @@ void solve_activations(Document& doc) {
       doc.solver->constrained != doc.settings.constrained || doc.solver->muscle_version != doc.muscle_version)
     doc.solver = std::make_shared<SolverCache>(m, doc.data, solve_options(doc), doc.settings.criterion, doc.settings.constrained,
                                                doc.muscle_version);
-  // The loads as `sinew pose` takes them: a hand load (a zero one when only the weights act)
-  // or explicit torques about the axes the problem has (constrained axes, the girdle's pivots).
+  // The loads as `sinew pose` takes them: a hand load with the segment weights (unless switched
+  // off), or explicit torques about the axes the problem has (constrained axes, the girdle's pivots).
   const auto pose_loads = [&](const PostureSolver& solver) {
     PostureLoads loads;
-    loads.hand_given = doc.loads.use_hand_load || doc.settings.segment_weights;
+    loads.hand_given = doc.loads.use_hand_load;
     if (doc.loads.use_hand_load) loads.hand.force = doc.loads.hand_force;
-    loads.weights = doc.settings.segment_weights;
+    loads.weights = doc.loads.use_hand_load && doc.settings.segment_weights;
     if (!doc.loads.use_hand_load)
       for (int c = 0; c < nq; ++c)
         if (doc.loads.torque[c] != 0.0 && solver.accepts_torque(c)) loads.torques.emplace_back(c, doc.loads.torque[c]);

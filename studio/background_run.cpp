@@ -36,6 +36,14 @@ void set_run_settings(const Document& doc, int threads, RunSettings& s) {
   s.threads = std::max(threads, 1);
 }
 
+// `sinew run` adds the segment weights to every hand load: a run cannot leave them out, as the
+// studio's own solve can.
+InputError weights_left_out() {
+  return InputError("", 0, "segment weights",
+                    "a run adds the segment weights to a hand load (as `sinew run --hand-load`), and they are "
+                    "switched off: switch them on, or run torques");
+}
+
 // As `sinew run --hand-load FILE` (columns force.x, ...: the segment weights added, the girdle
 // in equilibrium with the seed's axes) or `sinew run --torques FILE` (about the constrained
 // axes, which need a column each; no girdle equilibrium, as the command line's).
@@ -48,6 +56,7 @@ RunRequest run_request_from_file(const Document& doc, RunRequest r, const std::v
   r.torques.axes = axes;
   if (r.use_hand) {
     if (m.hand_body < 0) throw InputError(path, 0, "force.x", "the model has no hand for the load to act on");
+    if (!doc.settings.segment_weights) throw weights_left_out();
     r.hand = hand_loads_from_table(table, r.motion);
     std::vector<int> seed = default_constrained_axes(m);
     std::sort(seed.begin(), seed.end());
@@ -81,13 +90,8 @@ RunRequest make_run_request(const Document& doc, const Motion& motion, int threa
     if (doc.settings.constrained[c]) axes.push_back(c);
   if (axes.empty()) throw InputError("", 0, "constrained axes", "no axis is constrained: there is nothing to solve");
   if (!loads_file.empty()) return run_request_from_file(doc, std::move(r), axes, threads, loads_file);
-  const bool torques_asked = !doc.loads.use_hand_load && doc.loads.torque.cwiseAbs().maxCoeff() > 0;
-  if (torques_asked && doc.settings.segment_weights)
-    throw InputError("", 0, "segment weights",
-                     "a run takes torques, or a hand load with the segment weights, not both (as `sinew run`): "
-                     "zero the torques or leave the weights out");
-  // Without torques, the segment weights alone are a zero hand load (the run adds the weights).
-  r.use_hand = doc.loads.use_hand_load || doc.settings.segment_weights;
+  r.use_hand = doc.loads.use_hand_load;
+  if (r.use_hand && !doc.settings.segment_weights) throw weights_left_out();
   if (r.use_hand && m.hand_body < 0)
     throw InputError("", 0, "hand load", "the model has no hand for the load to act on");
   set_run_settings(doc, threads, r.settings);

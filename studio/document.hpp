@@ -41,7 +41,8 @@ struct Settings {
   bool show_frames = true;         // joint frames (x red, y green, z blue)
   bool show_thorax = true;         // the thorax: its ribcage mesh, or the ellipsoid the scapula glides on
   bool show_obstacles = false;     // the wrapping obstacles (wireframes), each as obstacle_visible says
-  bool segment_weights = false;    // add the torques that hold the arm up against gravity
+  bool segment_weights = true;     // with the hand load, the torques that hold the arm up against
+                                   // gravity as well (as `sinew pose --hand-load`; --no-weights: off)
   bool show_joint_loads = true;    // the GH reaction, the glenoid's cone, the thorax's push on the scapula
 };
 

@@ -15,7 +15,7 @@
 //   show_frames: true, show_thorax: true
 //   show_lines: false                    # hides every line (as hidden_lines listing them all)
 //   show_obstacles: false                # the obstacles (wireframes); hidden_obstacles still apply
-//   segment_weights: true                # the arm's weight joins the loads
+//   segment_weights: false               # the arm's weight left out of a hand load (default true)
 //   stability: false                     # no glenohumeral stability rows (default: on)
 //   view: {target: [0.1, -0.2, 0], distance: 1.2, yaw: 30, pitch: 10}   # m, deg
 #include <string>

@@ -240,8 +240,11 @@ void settings_section(Editor& editor) {
         editor.set_criterion(Criterion(k));
     ImGui::EndCombo();
   }
+  // As `sinew pose`: the weights join a hand load, not requested torques.
   bool weights = doc.settings.segment_weights;
-  if (ImGui::Checkbox("segment weights", &weights)) editor.set_segment_weights(weights);
+  ImGui::BeginDisabled(!doc.loads.use_hand_load);
+  if (ImGui::Checkbox("segment weights (with the hand load)", &weights)) editor.set_segment_weights(weights);
+  ImGui::EndDisabled();
   if (doc.model.glenoid.enabled) {
     bool stable = doc.settings.stability;
     if (ImGui::Checkbox("glenohumeral stability", &stable)) editor.set_stability(stable);

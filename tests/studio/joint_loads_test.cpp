@@ -139,6 +139,7 @@ TEST(JointLoads, TheStudioSolvesWhatSinewPoseSolves) {
   PostureLoads loads;
   loads.hand_given = true;
   loads.hand.force = Vec3(0, -20, 0);
+  loads.weights = true;  // `sinew pose --hand-load` adds them, and so does the studio by default
   ASSERT_TRUE(pose.solve(m, doc.data, loads));
   ASSERT_EQ(pose.solution().status, sinew::SolveStatus::optimal);
   EXPECT_LT((pose.solution().activations - doc.solve.activation).lpNorm<Eigen::Infinity>(), 1e-6);
@@ -147,7 +148,7 @@ TEST(JointLoads, TheStudioSolvesWhatSinewPoseSolves) {
     EXPECT_LT((pose.contact()->forces[k] - doc.solve.contact.forces[k]).norm(), 1e-3) << k;
   const LigamentPull& conoid = doc.solve.contact.conoid;
   EXPECT_NEAR(pose.contact()->conoid.tension, conoid.tension, 1e-3);
-  EXPECT_GT(conoid.tension, 1.0) << "the ligament, held by default, pulls at this posture (measured: 36 N)";
+  EXPECT_GT(conoid.tension, 1.0) << "the ligament, held by default, pulls at this posture (measured: 83 N)";
 
   // The scene: an arrow for GH, for each pressing guide point and for the ligament's pull, GH's
   // coloured by the cone test; the ligament's arrow starts on the scapula and points along it.

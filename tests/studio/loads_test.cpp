@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "editor.hpp"
+#include "sinew/loads/static_torques.hpp"
 #include "sinew/model/load_model.hpp"
 
 namespace sinew::studio {
@@ -21,6 +22,34 @@ Editor posed_editor() {
   e.set_coordinate(m.coordinate_index("UH"), 80 * kDeg);
   e.evaluate();
   return e;
+}
+
+// As `sinew pose`: requested torques stand alone; a hand load carries the segment weights with
+// it unless they are switched off.
+TEST(Loads, TheWeightsJoinTheHandLoadAndNotTheTorques) {
+  Editor e = posed_editor();
+  const Model& m = e.document().model;
+  const int uh = m.coordinate_index("UH");
+  ASSERT_TRUE(e.document().settings.segment_weights) << "on by default";
+  e.set_torque(uh, 5.0);
+  e.evaluate();
+  const Eigen::VectorXd& asked = e.document().solve.required_torque;
+  for (int c = 0; c < asked.size(); ++c) EXPECT_EQ(asked[c], c == uh ? 5.0 : 0.0) << m.coordinates[c].name;
+
+  const Vec3 force(0, -20, 0);
+  e.set_hand_load(true, force);
+  e.evaluate();
+  Eigen::VectorXd expected(static_cast<Eigen::Index>(m.coordinates.size()));
+  HandLoad hand;
+  hand.force = force;
+  static_torques(m, e.document().data, hand, true, expected);
+  Eigen::VectorXd hand_alone(expected.size());
+  static_torques(m, e.document().data, hand, false, hand_alone);
+  EXPECT_GT((expected - hand_alone).cwiseAbs().maxCoeff(), 1.0) << "the forearm's weight about UH at 80 deg";
+  EXPECT_LT((e.document().solve.required_torque - expected).cwiseAbs().maxCoeff(), 1e-12);
+  e.set_segment_weights(false);
+  e.evaluate();
+  EXPECT_LT((e.document().solve.required_torque - hand_alone).cwiseAbs().maxCoeff(), 1e-12);
 }
 
 TEST(Loads, MovingATorqueChangesTheActivations) {

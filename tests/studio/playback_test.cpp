@@ -333,11 +333,15 @@ TEST(BackgroundRun, LoadsARunCannotPoseAreRefused) {
   m.coordinates = {0};
   m.q = {0};
   m.lines = {2};
+  // A hand load without the segment weights: `sinew run` cannot leave them out.
+  doc.loads.use_hand_load = true;
+  doc.settings.segment_weights = false;
+  const std::string without = expect_input_error([&] { make_run_request(doc, m, 1); });
+  EXPECT_NE(without.find("segment weights"), std::string::npos) << without;
+  // Torques stand alone, whatever the weights' setting (as `sinew pose --torque`).
+  doc.loads.use_hand_load = false;
   doc.loads.torque[doc.model.coordinate_index("UH")] = 5;
   doc.settings.segment_weights = true;
-  const std::string both = expect_input_error([&] { make_run_request(doc, m, 1); });
-  EXPECT_NE(both.find("segment weights"), std::string::npos) << both;
-  doc.settings.segment_weights = false;
   const RunRequest r = make_run_request(doc, m, 1);
   EXPECT_FALSE(r.use_hand);
   ASSERT_EQ(r.torques.tau.size(), r.torques.axes.size());
