@@ -322,6 +322,65 @@ TEST(WrapEllipsoidProperties, RandomConfigurations) { run_properties(false, kEll
 
 TEST(WrapTorusProperties, RandomConfigurations) { run_properties(true, kTorusCases); }
 
+// MoBL-ARMS 4.1's EDCR torus (WrapTorus outer_radius 0.011 m, inner_radius 0.0105 m: a hole of
+// 0.5 mm) with the line's neighbours at two postures of the peer benchmark's motion
+// (bench/mujoco_peer.cpp, frames 380 and 858), in the torus's frame, scaled by 100 to the
+// property cases' size. Both cross the ring's plane through the tube, so the line must pass
+// through the hole. At the first the one-contact geodesic through the hole is stationary but
+// the tube stops bearing on it near the hole's narrowest circle (normal curvature −0.8 /m
+// against 95 /m along the meridian, unscaled): the string lifts off there. At the second the
+// one-contact minimum's segment to I cuts the upper lip of the tube by 20–40 µm. The shortest
+// path has two contacts, one below the ring's plane and one above, joined by a straight segment; before
+// the kernel sought them both were not_converged (every start of the search failed).
+struct ThroughTheHole {
+  Vec3 o, i;
+};
+constexpr double kEdcrScale = 100.0;
+const ThroughTheHole kEdcrPostures[] = {
+    {{-0x1.109066b819518p-9, -0x1.0810c1411c6b4p-7, -0x1.c290040503e88p-6},
+     {-0x1.0bbb4bbac6d6ep-8, 0x1.ca4d8e886cb3fp-7, 0x1.d0fcd47185306p-5}},
+    {{-0x1.87fabf31d02cp-9, -0x1.bbd0152e221dcp-7, -0x1.efe1720fd7a6fp-6},
+     {-0x1.8488788ffde1p-10, 0x1.dba792ca6d161p-7, 0x1.d197d42c3c76cp-5}},
+};
+
+TEST(WrapTorusProperties, FatTorusThroughTheHoleTakesTwoContacts) {
+  Case c;
+  c.ob.shape = ObstacleShape::torus;
+  c.ob.ring_radius = 0.011 * kEdcrScale;
+  c.ob.radius = 0.0105 * kEdcrScale;
+  Rng rng;
+  Counts counts;
+  int n = 0;
+  for (const ThroughTheHole& posture : kEdcrPostures) {
+    const Vec3 o = kEdcrScale * posture.o, i = kEdcrScale * posture.i;
+    const WrapResult w = c.eval(o, i);
+    ASSERT_EQ(w.status, WrapStatus::wrapped) << n;
+    ASSERT_GT(w.first_surface_length, 0.0) << n;
+    EXPECT_LT(w.first_exit.z() * w.second_entry.z(), 0.0) << n;  // one contact below the ring's plane, one above
+    // Contacts, tangency, the geodesics against the independent integrator, no penetration,
+    // locally shortest under perturbations.
+    check_wrapped(c, o, i, w, rng, counts, n);
+    if (::testing::Test::HasFatalFailure()) return;
+    // Gradient = −(unit-tension force), warm-started as along a motion.
+    Vec3 g_o, g_i;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 e = Vec3::Unit(k) * kStep;
+      const WrapResult a = c.eval(o + e, i, &w), b = c.eval(o - e, i, &w), a2 = c.eval(o, i + e, &w),
+                       b2 = c.eval(o, i - e, &w);
+      for (const WrapResult* r : {&a, &b, &a2, &b2}) {
+        ASSERT_EQ(r->status, WrapStatus::wrapped) << n;
+        ASSERT_LT((r->entry - w.entry).norm(), 1e-3) << n;
+      }
+      g_o[k] = (a.length - b.length) / (2 * kStep);
+      g_i[k] = (a2.length - b2.length) / (2 * kStep);
+    }
+    EXPECT_LT((g_o + unit_or_zero(w.entry - o)).norm(), kGradientTolerance) << n;
+    EXPECT_LT((g_i + unit_or_zero(w.exit - i)).norm(), kGradientTolerance) << n;
+    ++n;
+  }
+  EXPECT_EQ(counts.minimality_checked, 2);
+}
+
 TEST(WrapSmoothProperties, WarmStartAgreesWithColdStart) {
   Rng rng;
   for (bool torus : {false, true})

@@ -177,16 +177,12 @@ struct Shot {
   double turning = 0.0;                 // rad: ∫ κₙ ds (trapezoidal rule over the nodes)
 };
 
-double normal_curvature(const SmoothSurface& s, const Vec3& x, const Vec3& v) {
-  return s.hessian_form(x, v) / s.gradient(x).norm();
-}
-
 Shot shoot(const SmoothSurface& s, const Vec3& start, const Vec3& direction, double length, int steps, double sigma) {
   Shot shot;
   State& y = shot.end;
   y << start, direction, 1.0, 0.0, 0.0, 1.0;
   shot.least_robin = 1.0;
-  double kappa = normal_curvature(s, start, direction);
+  double kappa = s.normal_curvature(start, direction);
   shot.least_normal_curvature = kappa;
   const double h = length / steps;
   shot.middle = start;
@@ -195,7 +191,7 @@ Shot shoot(const SmoothSurface& s, const Vec3& start, const Vec3& direction, dou
     renormalise(s, y);
     if (k + 1 == (steps + 1) / 2) shot.middle = y.head<3>();
     shot.least_robin = std::min(shot.least_robin, y[6] + sigma * y[8]);
-    const double next = normal_curvature(s, y.head<3>(), y.segment<3>(3));
+    const double next = s.normal_curvature(y.head<3>(), y.segment<3>(3));
     shot.least_normal_curvature = std::min(shot.least_normal_curvature, next);
     shot.turning += 0.5 * h * std::abs(kappa + next);
     kappa = next;
@@ -421,8 +417,8 @@ bool newton(const SmoothSurface& s, const Vec3& o, const Vec3& i, Iterate& it, i
 }  // namespace
 
 bool solve_surface_wrap(const SmoothSurface& s, const Vec3& o, const Vec3& i, const Vec3& entry_guess,
-                        double length_guess, WrapResult& w, bool require_minimum,
-                        Vec3* middle, const GeodesicShot* previous) {
+                        double length_guess, WrapResult& result, bool require_minimum,
+                        Vec3* middle, const GeodesicShot* previous, WrapResult* lifting_off) {
   const double len0 = std::max(length_guess, 1e-6 * s.size());
   // The step count is fixed for the whole solve, so the result is a smooth function of O
   // and I for a given start (a warm start's length sets it for every nearby evaluation).
@@ -475,7 +471,9 @@ bool solve_surface_wrap(const SmoothSurface& s, const Vec3& o, const Vec3& i, co
   // A local minimum only (surface_geodesic.hpp): no conjugate point, and the surface bears
   // on the string all along (on an ellipsoid the normal curvature is always positive).
   if (require_minimum && (!(it.least_robin > 0.0) || !(it.end_robin > 0.0))) return false;
-  if (require_minimum && s.kind == SmoothSurface::Kind::torus && !(it.least_normal_curvature >= 0.0)) return false;
+  const bool lifts_off = require_minimum && s.kind == SmoothSurface::Kind::torus && !(it.least_normal_curvature >= 0.0);
+  if (lifts_off && lifting_off == nullptr) return false;
+  WrapResult& w = lifts_off ? *lifting_off : result;
   w.entry = it.entry;
   w.exit = it.exit;
   w.tangent = it.direction;
@@ -489,7 +487,7 @@ bool solve_surface_wrap(const SmoothSurface& s, const Vec3& o, const Vec3& i, co
             extension_step, extension_step > 0.0 ? Vec3(it.entry - extended_entry) : Vec3::Zero(),
             extension_step > 0.0 ? it.length - extended_length : 0.0};
   if (middle != nullptr) *middle = it.middle;
-  return true;
+  return !lifts_off;
 }
 
 }  // namespace sinew

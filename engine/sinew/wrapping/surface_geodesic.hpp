@@ -58,6 +58,9 @@ struct SmoothSurface {
     return Vec3(k * v.x() + radial * x.x(), k * v.y() + radial * x.y(), 2.0 * v.z());
   }
   double hessian_form(const Vec3& x, const Vec3& v) const { return v.dot(hessian_times(x, v)); }  // vᵀ ∇²F v
+  // 1/m: normal curvature along unit tangent v at surface point x, > 0 where the surface
+  // curves away from its outside (a string along v is pressed onto it), < 0 where it lifts off.
+  double normal_curvature(const Vec3& x, const Vec3& v) const { return hessian_form(x, v) / gradient(x).norm(); }
   // Gaussian curvature at a surface point x. Ellipsoid: K = ∇Fᵀ adj(∇²F) ∇F / |∇F|⁴
   // (Goldman 2005, CAGD 22:632, Gaussian curvature of an implicit surface) = 1/(a²b²c² |D x|⁴),
   // D = diag(1/aᵢ²). Torus: cos θ/(r(R + r cos θ)) = (ρ − R)/(r² ρ), θ the angle round the
@@ -114,9 +117,12 @@ void sample_geodesic(const SmoothSurface& surface, const Vec3& start, const Vec3
 // of the result the guess comes from (a warm start): the first Newton step is then taken
 // from its first-order extension to the guess (surface_geodesic.cpp) instead of an
 // integration, so a warm solve integrates once or twice instead of three times.
+// `lifting_off`, if given, receives a solution rejected only because the surface curves away
+// from the path somewhere (a stationary path the string would lift off; `middle` is then
+// its middle): the start of a path that bridges the lift-off (wrap_torus.cpp).
 bool solve_surface_wrap(const SmoothSurface& surface, const Vec3& origin, const Vec3& insertion,
                         const Vec3& entry_guess, double length_guess, WrapResult& result,
                         bool require_minimum = true, Vec3* middle = nullptr,
-                        const GeodesicShot* previous = nullptr);
+                        const GeodesicShot* previous = nullptr, WrapResult* lifting_off = nullptr);
 
 }  // namespace sinew

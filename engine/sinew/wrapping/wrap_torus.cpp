@@ -81,35 +81,13 @@ constexpr int kExtraStarts = 6;
 constexpr int kMaxContactSweeps = 60;
 constexpr double kContactTolerance = 1e-13;  // m per m of tube radius: contact movement in a sweep
 
-template <class MeridionalWrap>
-bool two_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i, const MeridionalWrap& meridional_wrap, const WrapResult* warm, WrapResult& out) {
+// The two contacts A (O → geodesic → A's exit) and B (B's entry → geodesic → I) settled from
+// starts `a`, `b` by the block Gauss–Seidel sweeps above, then checked: both local minima on
+// the inner side, apart, and no segment cutting the tube. Into `out` when they pass.
+bool settle_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i, WrapResult a, WrapResult b,
+                     Vec3 middle_a, Vec3 middle_b, WrapResult& out) {
   const double ring = surface.ring, tube = surface.tube;
   const double depth = kSecondContactDepth * tube * tube;
-  // A bears near O's azimuth, B near I's (opposite sides of the hole); from the axis itself,
-  // across from the other end.
-  const bool o_on_axis = axis_distance(o) <= kCollinearTolerance * ring, i_on_axis = axis_distance(i) <= kCollinearTolerance * ring;
-  if (o_on_axis && i_on_axis) return false;
-  double at_a = std::atan2(o.y(), o.x()), at_b = std::atan2(i.y(), i.x());
-  if (o_on_axis) at_a = at_b + std::numbers::pi;
-  if (i_on_axis) at_b = at_a + std::numbers::pi;
-  WrapResult a, b;
-  Vec3 middle_a, middle_b;
-  bool have_a = false, have_b = false;
-  if (warm != nullptr && warm->wrapped() && warm->first_surface_length > 0.0) {
-    have_a = solve_surface_wrap(surface, o, warm->second_entry, warm->entry, warm->first_surface_length, a, true, &middle_a);
-    if (have_a)
-      have_b = solve_surface_wrap(surface, a.exit, i, warm->second_entry, warm->second_surface_length, b, true, &middle_b);
-  }
-  if (!have_a || !have_b) {
-    // Cold: A towards a point of the hole on B's side, then B from A's exit.
-    const Vec3 hole = 0.5 * (ring - tube) * Vec3(std::cos(at_b), std::sin(at_b), 0.0);
-    Vec3 entry;
-    double length = 0.0;
-    meridional_wrap(o, hole, at_a, entry, length);
-    if (!solve_surface_wrap(surface, o, hole, entry, length, a, true, &middle_a)) return false;
-    meridional_wrap(a.exit, i, at_b, entry, length);
-    if (!solve_surface_wrap(surface, a.exit, i, entry, length, b, true, &middle_b)) return false;
-  }
   bool settled = false;
   for (int sweep = 0; sweep < kMaxContactSweeps && !settled; ++sweep) {
     WrapResult next_a = a, next_b = b;
@@ -142,6 +120,79 @@ bool two_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i, co
   const Vec3 turn = a.tangent.cross(b.exit.isApprox(i) ? b.tangent : Vec3((i - b.exit).normalized()));
   out.axis = turn.norm() > 1e-12 ? Vec3(turn.normalized()) : a.axis;
   return true;
+}
+
+template <class MeridionalWrap>
+bool two_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i, const MeridionalWrap& meridional_wrap, const WrapResult* warm, WrapResult& out) {
+  const double ring = surface.ring, tube = surface.tube;
+  // A bears near O's azimuth, B near I's (opposite sides of the hole); from the axis itself,
+  // across from the other end.
+  const bool o_on_axis = axis_distance(o) <= kCollinearTolerance * ring, i_on_axis = axis_distance(i) <= kCollinearTolerance * ring;
+  if (o_on_axis && i_on_axis) return false;
+  double at_a = std::atan2(o.y(), o.x()), at_b = std::atan2(i.y(), i.x());
+  if (o_on_axis) at_a = at_b + std::numbers::pi;
+  if (i_on_axis) at_b = at_a + std::numbers::pi;
+  WrapResult a, b;
+  Vec3 middle_a, middle_b;
+  bool have_a = false, have_b = false;
+  if (warm != nullptr && warm->wrapped() && warm->first_surface_length > 0.0) {
+    have_a = solve_surface_wrap(surface, o, warm->second_entry, warm->entry, warm->first_surface_length, a, true, &middle_a);
+    if (have_a)
+      have_b = solve_surface_wrap(surface, a.exit, i, warm->second_entry, warm->second_surface_length, b, true, &middle_b);
+  }
+  if (!have_a || !have_b) {
+    // Cold: A towards a point of the hole on B's side, then B from A's exit.
+    const Vec3 hole = 0.5 * (ring - tube) * Vec3(std::cos(at_b), std::sin(at_b), 0.0);
+    Vec3 entry;
+    double length = 0.0;
+    meridional_wrap(o, hole, at_a, entry, length);
+    if (!solve_surface_wrap(surface, o, hole, entry, length, a, true, &middle_a)) return false;
+    meridional_wrap(a.exit, i, at_b, entry, length);
+    if (!solve_surface_wrap(surface, a.exit, i, entry, length, b, true, &middle_b)) return false;
+  }
+  return settle_contacts(surface, o, i, a, b, middle_a, middle_b, out);
+}
+
+// Nodes at which a stationary path is sampled for where the tube stops bearing on it.
+constexpr int kBridgeNodes = 32;
+
+// Two contacts bridging a lift-off. Through the hole of a fat torus the inner side is a
+// saddle: along the tube's meridian it curves by 1/r towards the string, along the parallel
+// by cos θ/ρ away from it (do Carmo 1976, §3-3), so a path through the hole that also turns
+// about the axis can be a geodesic on which the normal curvature dips below zero near the
+// hole's narrowest circle: there the string lifts off, and the shortest path is two
+// contacts on the same side of the hole, one below that circle and one above, joined by a
+// straight segment (MoBL-ARMS's wrist extensors through their 0.5 mm hole: a lift-off of
+// tens of nm over ~0.7 mm). `stationary` is that geodesic; A is started from its part before
+// the lift-off and aimed at the first node after it where the tube bears again, B from that
+// node on.
+bool bridged_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i, const WrapResult& stationary,
+                      WrapResult& out) {
+  const double h = stationary.surface_length / kBridgeNodes;
+  const int per = geodesic_steps(surface, h);
+  GeodesicState g{stationary.entry, stationary.tangent};
+  int first_negative = -1, last_negative = -1;
+  Vec3 after = Vec3::Zero();  // the first node at which the tube bears again after the last lift-off
+  double after_length = 0.0;
+  for (int k = 0; k <= kBridgeNodes; ++k) {
+    if (k > 0) g = shoot_geodesic(surface, g.point, g.tangent, h, per);
+    const double normal_curvature = surface.normal_curvature(g.point, g.tangent);
+    if (normal_curvature < 0.0) {
+      if (first_negative < 0) first_negative = k;
+      last_negative = k;
+      after = Vec3::Zero();
+    } else if (last_negative >= 0 && after.isZero()) {
+      after = g.point;
+      after_length = k * h;
+    }
+  }
+  if (first_negative <= 0 || after.isZero()) return false;  // no lift-off inside the geodesic
+  WrapResult a, b;
+  Vec3 middle_a, middle_b;
+  if (!solve_surface_wrap(surface, o, after, stationary.entry, first_negative * h, a, true, &middle_a)) return false;
+  if (!solve_surface_wrap(surface, a.exit, i, after, stationary.surface_length - after_length, b, true, &middle_b))
+    return false;
+  return settle_contacts(surface, o, i, a, b, middle_a, middle_b, out);
 }
 
 }  // namespace
@@ -203,12 +254,36 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
   const double depth = kSecondContactDepth * tube * tube;
   WrapResult w;
   bool found = false;
+  // The first stationary path through the hole that the string would lift off somewhere.
+  WrapResult lifting;
+  bool have_lifting = false;
+  // The first local minimum through the hole one of whose tangent segments cuts the tube
+  // further on (`cut_at_exit`: the segment to I): the first or second of two contacts.
+  WrapResult cut;
+  Vec3 cut_middle;
+  bool have_cut = false, cut_at_exit = false;
   auto consider = [&](const Vec3& entry, double length, const GeodesicShot* previous = nullptr) {
-    WrapResult r;
+    WrapResult r, lifts;
     Vec3 middle;
-    if (!solve_surface_wrap(surface, o, i, entry, length, r, true, &middle, previous)) return;
+    if (!solve_surface_wrap(surface, o, i, entry, length, r, true, &middle, previous, have_lifting ? nullptr : &lifts)) {
+      if (!have_lifting && lifts.surface_length > 0.0 && axis_distance(middle) < ring) {
+        lifting = lifts;
+        have_lifting = true;
+      }
+      return;
+    }
     if (axis_distance(middle) >= ring) return;
-    if (segment_enters_torus(o, r.entry, ring, tube, depth) || segment_enters_torus(r.exit, i, ring, tube, depth)) return;
+    const bool entry_cuts = segment_enters_torus(o, r.entry, ring, tube, depth);
+    const bool exit_cuts = !entry_cuts && segment_enters_torus(r.exit, i, ring, tube, depth);
+    if (entry_cuts || exit_cuts) {
+      if (!have_cut && entry_cuts != exit_cuts) {
+        cut = r;
+        cut_middle = middle;
+        cut_at_exit = exit_cuts;
+        have_cut = true;
+      }
+      return;
+    }
     if (!found || r.length < w.length) {
       w = r;
       found = true;
@@ -246,6 +321,21 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     consider(entry, length);
   }
   if (!found) found = two_contacts(surface, o, i, meridional_wrap, nullptr, w);
+  // A stationary path the string lifts off: two contacts bridging the lift-off.
+  if (!found && have_lifting) found = bridged_contacts(surface, o, i, lifting, w);
+  // A minimum whose segment cuts the tube beyond it: that segment's end wrapped too, in the
+  // meridional plane of the contact's far end, then both settled.
+  if (!found && have_cut) {
+    WrapResult other;
+    Vec3 other_middle;
+    const Vec3& from = cut_at_exit ? cut.exit : o;
+    const Vec3& to = cut_at_exit ? i : cut.entry;
+    const Vec3& near = cut_at_exit ? cut.exit : cut.entry;
+    meridional_wrap(from, to, std::atan2(near.y(), near.x()), entry, length);
+    if (solve_surface_wrap(surface, from, to, entry, length, other, true, &other_middle))
+      found = cut_at_exit ? settle_contacts(surface, o, i, cut, other, cut_middle, other_middle, w)
+                          : settle_contacts(surface, o, i, other, cut, other_middle, cut_middle, w);
+  }
   if (!found) return straight_wrap(o, i, WrapStatus::not_converged);
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
   return w;
