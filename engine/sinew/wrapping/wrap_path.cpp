@@ -7,6 +7,7 @@
 
 #include <Eigen/LU>
 
+#include "sinew/wrapping/pass_cycle.hpp"
 #include "sinew/wrapping/surface_geodesic.hpp"
 
 namespace sinew {
@@ -151,52 +152,6 @@ SubpathSolve solve_single(const Vec3& start, const Vec3& end, std::span<const Pl
   return solve;
 }
 
-bool same_shot(const GeodesicShot& a, const GeodesicShot& b) {
-  return a.entry == b.entry && a.direction == b.direction && a.exit == b.exit && a.exit_tangent == b.exit_tangent &&
-         a.length == b.length && std::equal(a.jacobi, a.jacobi + 4, b.jacobi) && a.extension_step == b.extension_step &&
-         a.entry_correction == b.entry_correction && a.length_correction == b.length_correction;
-}
-
-// Every field: what a kernel warm-started from the result would read.
-bool same_result(const WrapResult& a, const WrapResult& b) {
-  return a.status == b.status && a.entry == b.entry && a.exit == b.exit && a.axis == b.axis &&
-         a.arc_angle == b.arc_angle && a.tangent == b.tangent && a.surface_length == b.surface_length &&
-         a.length == b.length && a.first_surface_length == b.first_surface_length &&
-         a.second_surface_length == b.second_surface_length && a.first_exit == b.first_exit &&
-         a.second_entry == b.second_entry && a.second_tangent == b.second_tangent && same_shot(a.shot, b.shot);
-}
-
-// The iteration is deterministic: between quasi-Newton steps (no step to judge, no secant
-// kept) the passes to come depend only on the results, whether the next pass is a Newton
-// pass, the sweep direction, the failures counted and the inverse Jacobian (unless it is
-// marked invalid, touched = 0: it is then remade before it is read). When all of
-// these recur exactly, the passes repeat with period λ and can never converge (the side and
-// end rules switching a touch state back and forth: a path over two obstacles was seen to
-// repeat every 3 passes for all of its 50). Brent's cycle detection (Brent 1980, BIT 20:176):
-// the state is kept at passes 1, 3, 7, 15, ... and compared with each later one. Once a
-// cycle is found only the passes that bring it to the phase it would have reached after
-// `max_passes` are run, so the results (the warm start of the next evaluation) are those
-// of the full count, bit for bit.
-struct PassCycle {
-  bool kept = false;
-  int kept_pass = 0, next_keep = 1;
-  bool newton = false;
-  int sweep_parity = 0, failures = 0;
-  unsigned touched = 0;
-  long jacobian_version = 0;
-
-  // True when the state at the start of `pass` equals the kept one.
-  bool recurs(std::span<const WrapResult> res, const WrapResult* kept_res, bool newton_now, int parity_now,
-              int failures_now, unsigned touched_now, long version_now) const {
-    if (!kept || newton != newton_now || sweep_parity != parity_now || failures != failures_now ||
-        touched != touched_now || (touched != 0 && jacobian_version != version_now))
-      return false;
-    for (std::size_t k = 0; k < res.size(); ++k)
-      if (!same_result(res[k], kept_res[k])) return false;
-    return true;
-  }
-};
-
 // Sweeps and quasi-Newton passes from the warm start, at most `max_passes`.
 SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
                      std::span<WrapResult> res, SubpathJacobian& jacobian, int max_passes) {
@@ -224,26 +179,16 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
   long jacobian_version = 0;  // counts changes of jacobian.touched and jacobian.inverse
   int stop_at = max_passes;   // a cycle found: the pass at which the full count's phase is reached
   for (int pass = 0, gs = 0; pass < max_passes; ++pass) {
+    // Between quasi-Newton steps the state recurring exactly is a cycle (pass_cycle.hpp).
+    if (!stepped && !have_old && stop_at == max_passes)
+      stop_at = cycle.observe(pass, max_passes, res.first(n), std::span(jacobian.cycle_start).first(n),
+                              {newton, gs % 2, failures, jacobian.touched, jacobian_version});
     if (pass == stop_at) {
       solve.sweeps = max_passes;
       break;
     }
     solve.sweeps = pass + 1;
     const bool forward = newton || gs % 2 == 0;
-    if (!stepped && !have_old && stop_at == max_passes) {
-      if (cycle.recurs(res.first(n), jacobian.cycle_start.data(), newton, gs % 2, failures, jacobian.touched,
-                       jacobian_version)) {
-        const int period = pass - cycle.kept_pass;
-        stop_at = pass + (max_passes - pass) % period;
-        if (pass == stop_at) {
-          solve.sweeps = max_passes;
-          break;
-        }
-      } else if (pass >= cycle.next_keep) {
-        std::copy(res.begin(), res.begin() + n, jacobian.cycle_start.begin());
-        cycle = {true, pass, 2 * pass + 1, newton, gs % 2, failures, jacobian.touched, jacobian_version};
-      }
-    }
     const unsigned mask = touched_set(res, active, p);
     if (newton && p >= 2) gather_entries(obs, res, active, p, y);
     // Converged when no contact that a kernel read from the last pass (forward: the entries

@@ -85,7 +85,7 @@ struct SubpathJacobian {
   // Workspace, not state, kept here so that a solve constructs no results of its own: the
   // sweep the last quasi-Newton step started from (to undo the step), the results of a
   // pass that switched touch states (applied at the end of the pass), and the pass a cycle
-  // of the iteration is recognised by (wrap_path.cpp, PassCycle).
+  // of the iteration is recognised by (pass_cycle.hpp).
   std::array<WrapResult, kMaxSubpathObstacles> step_start, switched, cycle_start;
 };
 
