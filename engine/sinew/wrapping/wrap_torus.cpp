@@ -80,6 +80,9 @@ constexpr int kExtraStarts = 6;
 // contacts, so its gradient is still the unit-tension force at the entry and exit).
 constexpr int kMaxContactSweeps = 60;
 constexpr double kContactTolerance = 1e-13;  // m per m of tube radius: contact movement in a sweep
+// Largest extrapolation of B's entry between sweeps, per m of tube radius (a start for the
+// next sweep, kept within the surface's chart).
+constexpr double kMaxExtrapolation = 0.1;
 
 // The two contacts A (O → geodesic → A's exit) and B (B's entry → geodesic → I) settled from
 // starts `a`, `b` by the block Gauss–Seidel sweeps above, then checked: both local minima on
@@ -89,13 +92,34 @@ bool settle_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i,
   const double ring = surface.ring, tube = surface.tube;
   const double depth = kSecondContactDepth * tube * tube;
   bool settled = false;
+  // A sweep is a map x → G(x) of B's entry (A reads only it, B only A's exit). Close contacts
+  // couple strongly and the sweeps then contract slowly (~0.6 per sweep on EDCR), so after
+  // two sweeps in a row B's entry is moved to the fixed point of the secant through them
+  // (Irons & Tuck 1969, Int. J. Numer. Meth. Eng. 1:275: vector Aitken Δ² on the last two
+  // moves), and sweeping goes on from there. Settled is still a plain sweep that moves
+  // neither contact by more than the tolerance.
+  Vec3 last_move = Vec3::Zero();
+  int plain = 0;  // sweeps in a row since the start or the last extrapolation
   for (int sweep = 0; sweep < kMaxContactSweeps && !settled; ++sweep) {
     WrapResult next_a = a, next_b = b;
     if (!solve_surface_wrap(surface, o, b.entry, a.entry, a.surface_length, next_a, true, &middle_a, &a.shot)) return false;
     if (!solve_surface_wrap(surface, next_a.exit, i, b.entry, b.surface_length, next_b, true, &middle_b, &b.shot)) return false;
     settled = (next_a.exit - a.exit).norm() + (next_b.entry - b.entry).norm() <= kContactTolerance * tube;
+    const Vec3 move = next_b.entry - b.entry;
     a = next_a;
     b = next_b;
+    if (settled || ++plain < 2) {
+      last_move = move;
+      continue;
+    }
+    const Vec3 change = move - last_move;
+    const double denominator = change.squaredNorm();
+    last_move = move;
+    if (!(denominator > 0.0)) continue;
+    const Vec3 jump = -(move.dot(change) / denominator) * move;
+    if (!(jump.norm() <= kMaxExtrapolation * tube)) continue;
+    b.entry = surface.project(b.entry + jump);
+    plain = 0;
   }
   if (!settled) return false;
   // Both on the inner side, apart, and no segment cutting the tube (a third contact).
