@@ -9,6 +9,8 @@
 #include <cmath>
 #include <vector>
 
+#include "sinew/wrapping/pass_cycle.hpp"
+#include "sinew/wrapping/straight_wrap.hpp"
 #include "sinew/wrapping/surface_geodesic.hpp"
 #include "sinew/wrapping/wrap_path.hpp"
 #include "test_support.hpp"
@@ -430,6 +432,45 @@ TEST(WrapSmoothProperties, WarmStartsAlongAMotionAgreeWithColdStarts) {
     }
   EXPECT_GT(compared, test::kRandomCases / 100);
   std::printf("%d warm solves along motions compared with cold ones\n", compared);
+}
+
+// The sub-path solver remembers the ellipsoid calls that fail within a solve and answers a
+// repeated call from memory when its warm start is one the kernel does not use or the same
+// one (wrap_path.cpp, call_kernel). That rests on the kernel being a pure function whose
+// cold search does not depend on the warm start: a call that fails with a warm start fails
+// without it, and every failing call returns the same result. Checked on random lines that
+// enter on the wrong side of an ellipsoid with a side (where the kernel can fail).
+TEST(WrapSmoothProperties, FailingEllipsoidCallsDoNotDependOnTheWarmStart) {
+  Rng rng;
+  int failed_cold = 0, failed_warm = 0;
+  for (int n = 0; n < test::kRandomCases / 5 && failed_cold < 30; ++n) {
+    const Vec3 radii(rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5));
+    const Vec3 side = rng.unit();
+    Vec3 o, i;
+    do o = rng.in_box(3.0); while (ellipsoid_clearance(radii, o) < 0.01);
+    do i = rng.in_box(3.0); while (ellipsoid_clearance(radii, i) < 0.01);
+    const WrapResult cold = wrap_ellipsoid(o, i, radii, side);
+    if (cold.status == WrapStatus::not_converged) {
+      ++failed_cold;
+      ASSERT_TRUE(same_result(wrap_ellipsoid(o, i, radii, side), cold)) << n;  // deterministic
+      const WrapResult unused = straight_wrap(o, i, WrapStatus::straight);  // a warm start it does not use
+      ASSERT_TRUE(same_result(wrap_ellipsoid(o, i, radii, side, &unused), cold)) << n;
+    }
+    // Warm starts it does use: the wrapped paths of nearby lines. Where the call fails from
+    // one, the cold call fails too, with the same result.
+    for (int k = 0; k < (cold.status == WrapStatus::not_converged ? 4 : 1); ++k) {
+      const Vec3 d = rng.unit() * rng.uniform(0.01, 0.5);
+      const WrapResult nearby = wrap_ellipsoid(o + d, i, radii, side);
+      if (!nearby.wrapped()) continue;
+      const WrapResult warm = wrap_ellipsoid(o, i, radii, side, &nearby);
+      if (warm.status != WrapStatus::not_converged) continue;
+      ++failed_warm;
+      ASSERT_TRUE(same_result(warm, cold)) << n << " " << k;
+    }
+  }
+  EXPECT_GE(failed_cold, 20);
+  EXPECT_GE(failed_warm, 10);
+  std::printf("%d failing cold ellipsoid calls, %d failing from a warm start they use (each as the cold call)\n", failed_cold, failed_warm);
 }
 
 TEST(WrapSmoothProperties, EndpointsInsideNeverProduceNaN) {

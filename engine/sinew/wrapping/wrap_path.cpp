@@ -45,6 +45,43 @@ void sample_wrap(const PlacedObstacle& ob, const WrapResult& w, int count, std::
 
 namespace {
 
+bool same_placement(const PlacedObstacle& a, const PlacedObstacle& b) {
+  return a.shape == b.shape && a.radius == b.radius && a.length == b.length && a.side == b.side &&
+         a.radii == b.radii && a.ring_radius == b.ring_radius && a.world_T_obstacle.rotation == b.world_T_obstacle.rotation &&
+         a.world_T_obstacle.translation == b.world_T_obstacle.translation;
+}
+
+// Whether wrap_ellipsoid starts from `warm` (it tries a wrapped previous result first).
+bool ellipsoid_uses(const WrapResult* warm) { return warm != nullptr && warm->wrapped() && warm->surface_length > 0.0; }
+
+// wrap_placed, remembering the ellipsoid calls that fail in this solve. wrap_ellipsoid is a
+// pure function of its inputs, and a call that fails has tried its warm start (if it uses
+// one) and then its whole cold search, which does not depend on the warm start: so a later
+// call on the same placement and end points fails alike, with the same result, when its warm
+// start is not one the kernel uses or is the same one. Such a call returns the remembered
+// result, bit for bit what the kernel would return.
+WrapResult call_kernel(const PlacedObstacle& ob, const Vec3& from, const Vec3& to, const WrapResult* warm,
+                       SubpathJacobian* memo) {
+  if (memo == nullptr || ob.shape != ObstacleShape::ellipsoid) return wrap_placed(ob, from, to, warm);
+  const bool uses = ellipsoid_uses(warm);
+  for (int k = 0; k < memo->failed_count; ++k) {
+    const FailedEllipsoidCall& c = memo->failed[k];
+    if (c.from == from && c.to == to && same_placement(c.obstacle, ob) && (!uses || (c.warm_used && same_result(c.warm, *warm))))
+      return c.result;
+  }
+  WrapResult w = wrap_placed(ob, from, to, warm);
+  if (w.status == WrapStatus::not_converged && memo->failed_count < kMaxFailedCalls) {
+    FailedEllipsoidCall& c = memo->failed[memo->failed_count++];
+    c.obstacle = ob;
+    c.from = from;
+    c.to = to;
+    c.warm_used = uses;
+    if (uses) c.warm = *warm;
+    c.result = w;
+  }
+  return w;
+}
+
 // The world point the path reaches just before obstacle k: the exit of the nearest earlier
 // wrapped obstacle, or the start.
 Vec3 point_before(int k, const Vec3& start, std::span<const PlacedObstacle> obs, std::span<const WrapResult> res) {
@@ -144,17 +181,17 @@ void broyden_update(Matrix& h, const Vector& dy, const Vector& df) {
 
 // No neighbours to iterate with: one kernel call is exact.
 SubpathSolve solve_single(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
-                          std::span<WrapResult> res) {
+                          std::span<WrapResult> res, SubpathJacobian* memo = nullptr) {
   SubpathSolve solve;
   if (obs.empty()) return solve;
-  res[0] = wrap_placed(obs[0], start, end, &res[0]);
+  res[0] = call_kernel(obs[0], start, end, &res[0], memo);
   solve.sweeps = 1;
   return solve;
 }
 
 // Sweeps and quasi-Newton passes from the warm start, at most `max_passes`.
 SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
-                     std::span<WrapResult> res, SubpathJacobian& jacobian, int max_passes) {
+                     std::span<WrapResult> res, SubpathJacobian& jacobian, int max_passes, SubpathJacobian& memo) {
   const int n = static_cast<int>(obs.size());
   assert(n >= 2 && n <= kMaxSubpathObstacles);
   SubpathSolve solve;
@@ -201,7 +238,8 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
     unsigned late = 0;
     for (int i = 0; i < n; ++i) {
       const int k = forward ? i : n - 1 - i;
-      const WrapResult w = wrap_placed(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k]);
+      const WrapResult w =
+          call_kernel(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k], &memo);
       if (w.wrapped() != res[k].wrapped()) {
         switched = true;
         if (newton) {
@@ -302,11 +340,12 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
 // One Jacobi pass over all obstacles: true (and res = the kernels' results) when it changes
 // no touch state and moves no tangent point by more than kTangentTolerance, i.e. res is a
 // converged solution by the same test as the iteration's.
-bool verified(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs, std::span<WrapResult> res) {
+bool verified(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs, std::span<WrapResult> res,
+              SubpathJacobian& memo) {
   const int n = static_cast<int>(obs.size());
   WrapResult next[kMaxSubpathObstacles];
   for (int k = 0; k < n; ++k) {
-    next[k] = wrap_placed(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k]);
+    next[k] = call_kernel(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k], &memo);
     if (next[k].wrapped() != res[k].wrapped()) return false;
     if (next[k].wrapped() && std::max((next[k].entry - res[k].entry).norm(), (next[k].exit - res[k].exit).norm()) >
                                  kTangentTolerance)
@@ -322,7 +361,7 @@ bool verified(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle
 // and the left-out ones are not touched (the lift-off / touch-down conditions). False if no
 // set gives one.
 bool solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs, std::span<WrapResult> res,
-                   SubpathSolve& solve) {
+                   SubpathSolve& solve, SubpathJacobian& memo) {
   const int n = static_cast<int>(obs.size());
   if (n > kMaxSetSearchObstacles) return false;
   double best = std::numeric_limits<double>::infinity();
@@ -334,14 +373,15 @@ bool solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObs
     for (int k = 0; k < n; ++k)
       if (mask & (1u << k)) chosen[m++] = obs[k];
     SubpathJacobian jacobian;
-    const SubpathSolve part = m <= 1 ? solve_single(start, end, std::span(chosen, m), std::span(chosen_res, m))
-                                     : iterate(start, end, std::span(chosen, m), std::span(chosen_res, m), jacobian, kSetPasses);
+    const SubpathSolve part =
+        m <= 1 ? solve_single(start, end, std::span(chosen, m), std::span(chosen_res, m), &memo)
+               : iterate(start, end, std::span(chosen, m), std::span(chosen_res, m), jacobian, kSetPasses, memo);
     solve.sweeps += part.sweeps + 1;
     if (part.status != PathStatus::converged) continue;
     WrapResult trial[kMaxSubpathObstacles];  // left-out obstacles: straight
     for (int k = 0, j = 0; k < n; ++k)
       if (mask & (1u << k)) trial[k] = chosen_res[j++];
-    if (!verified(start, end, obs, std::span(trial, n))) continue;
+    if (!verified(start, end, obs, std::span(trial, n), memo)) continue;
     const double length = subpath_length(start, end, obs, std::span<const WrapResult>(trial, n));
     if (length < best) {
       best = length;
@@ -365,7 +405,8 @@ SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const P
   for (int j = 0; j < p; ++j) warm_entry[j] = res[active[j]].entry;
   if (warm != 0 && warm == jacobian.motion_touched)
     for (int j = 0; j < p; ++j) res[active[j]].entry += jacobian.entry_motion[active[j]];
-  SubpathSolve solve = iterate(start, end, obs, res, jacobian, kMaxSweeps);
+  jacobian.failed_count = 0;  // placements are this evaluation's
+  SubpathSolve solve = iterate(start, end, obs, res, jacobian, kMaxSweeps, jacobian);
   jacobian.motion_touched = 0;
   if (solve.status == PathStatus::converged) {
     int now[kMaxSubpathObstacles];
@@ -381,7 +422,7 @@ SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const P
     return solve;
   }
   jacobian.touched = 0;  // made for a set that did not hold
-  if (solve_by_sets(start, end, obs, res, solve)) solve.status = PathStatus::converged;
+  if (solve_by_sets(start, end, obs, res, solve, jacobian)) solve.status = PathStatus::converged;
   return solve;
 }
 

@@ -71,6 +71,18 @@ struct SubpathSolve {
   int sweeps = 0;
 };
 
+// Ellipsoid kernel calls that returned not_converged during the current solve, with what
+// decided them (wrap_path.cpp, `call_kernel`): a failing call costs ~100× a converging one
+// (every start of the search tried), and a sub-path that cycles or searches its touched sets
+// repeats the same calls. Workspace of one solve: placements change between evaluations.
+struct FailedEllipsoidCall {
+  PlacedObstacle obstacle;
+  Vec3 from = Vec3::Zero(), to = Vec3::Zero();  // world
+  bool warm_used = false;                       // the call's warm start was one the kernel tries
+  WrapResult warm, result;
+};
+inline constexpr int kMaxFailedCalls = 8;
+
 // The quasi-Newton state of a sub-path, kept with the warm start between evaluations: the
 // inverse Jacobian of S(y) − y (S a forward sweep, y the entries it carries, world) for one
 // touched set. Fixed capacity: no heap.
@@ -87,6 +99,8 @@ struct SubpathJacobian {
   // pass that switched touch states (applied at the end of the pass), and the pass a cycle
   // of the iteration is recognised by (pass_cycle.hpp).
   std::array<WrapResult, kMaxSubpathObstacles> step_start, switched, cycle_start;
+  std::array<FailedEllipsoidCall, kMaxFailedCalls> failed;
+  int failed_count = 0;  // of `failed`, this solve
 };
 
 // Solves start → obstacles[0..n) → end, n <= kMaxSubpathObstacles. `results` holds the
