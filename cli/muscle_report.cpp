@@ -105,8 +105,9 @@ std::string activations_table(const Model& model, const ActivationReport& r) {
   }
   if (s.status != SolveStatus::optimal)
     return out + "  not converged: " + s.reason + "\n  (no activations are reported)\n";
-  out += format("  objective %.6g in %d iterations\n\n  %-34s %10s %10s\n", s.objective, s.iterations, "line",
-                "activation", "force (N)");
+  out += format("  objective %s in %d iterations\n\n  %-34s %10s %10s\n",
+                format_magnitude(s.objective, s.objective_log10).c_str(), s.iterations, "line", "activation",
+                "force (N)");
   for (int l = 0; l < static_cast<int>(model.lines.size()); ++l)
     out += format("  %-34s %10.4f %10.1f\n", model.lines[l].name.c_str(), s.activations[l],
                   s.activations[l] * model.max_force(l));
@@ -122,7 +123,8 @@ void activations_json(JsonWriter& json, const Model& model, const ActivationRepo
   if (!r.stability.empty()) json.key("stability").value(r.stability);
   if (!r.girdle.empty()) json.key("girdle").value(r.girdle);
   if (s.status == SolveStatus::infeasible && s.inequalities_unmet) json.key("cause").value(r.infeasible_cause);
-  json.key("objective").value(s.objective)
+  json.key("objective").value(s.objective)  // null where beyond a double: see objective_log10
+      .key("objective_log10").value(s.objective_log10)
       .key("iterations").value(s.iterations);
   json.key("axes").begin_array();
   for (size_t k = 0; k < r.axes.size(); ++k) {

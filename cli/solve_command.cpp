@@ -11,6 +11,7 @@
 #include "sinew/optimisation/activation_solver.hpp"
 #include "sinew/optimisation/feasible_range.hpp"
 #include "sinew/optimisation/problem_file.hpp"
+#include "text_format.hpp"
 
 namespace sinew::cli {
 
@@ -38,8 +39,9 @@ void print_json(const ProblemFile& f, const ActivationSolution& s, const std::ve
   const ActivationProblem& p = f.problem;
   std::printf("{\n  \"status\": \"%s\",\n", to_string(s.status));
   if (s.status == SolveStatus::not_converged) std::printf("  \"reason\": %s,\n", json_string(s.reason).c_str());
-  std::printf("  \"cost\": \"%s\",\n  \"objective\": %s,\n  \"iterations\": %d,\n", to_string(p.cost),
-              json_number(s.objective).c_str(), s.iterations);
+  std::printf("  \"cost\": \"%s\",\n  \"objective\": %s,\n  \"objective_log10\": %s,\n  \"iterations\": %d,\n",
+              to_string(p.cost), json_number(s.objective).c_str(), json_number(s.objective_log10).c_str(),
+              s.iterations);
   std::printf("  \"activations\": {");
   for (std::size_t i = 0; i < f.muscles.size(); ++i)
     std::printf("%s\n    %s: %.17g", i ? "," : "", json_string(f.muscles[i]).c_str(),
@@ -60,8 +62,8 @@ void print_json(const ProblemFile& f, const ActivationSolution& s, const std::ve
 
 void print_table(const ProblemFile& f, const ActivationSolution& s, const std::vector<AxisRange>& ranges) {
   const ActivationProblem& p = f.problem;
-  std::printf("status: %s   cost: %s   objective: %.6g   iterations: %d\n", to_string(s.status),
-              to_string(p.cost), s.objective, s.iterations);
+  std::printf("status: %s   cost: %s   objective: %s   iterations: %d\n", to_string(s.status),
+              to_string(p.cost), format_magnitude(s.objective, s.objective_log10).c_str(), s.iterations);
   if (s.status == SolveStatus::not_converged) std::printf("reason: %s\n", s.reason.c_str());
   if (s.status == SolveStatus::infeasible)
     std::printf("(activations below produce the nearest achievable torques; they are not a solution)\n");

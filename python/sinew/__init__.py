@@ -106,7 +106,9 @@ class Solution:
         stability: whether glenohumeral stability was applied; girdle: whether the girdle
             was balanced on the thorax contact; cause: why an infeasible request fails only
             because of those rows (dislocation, lift-off).
-        objective, iterations: the criterion's value and the solver's iterations.
+        objective, iterations: the criterion's value and the solver's iterations;
+            objective_log10: its log10, finite where the value is beyond a double (inf,
+            e.g. the stress cost in Pa^n for n >= 60).
         axes: the constrained axes; requested, residual: [n_axes] N·m; nearest: [n_axes]
             the nearest reachable torques when infeasible (else None).
         ranges: [n_axes x 2] N·m, least and largest torque about each axis with the others
@@ -134,6 +136,7 @@ class Solution:
     girdle: bool
     cause: str
     objective: float
+    objective_log10: float
     iterations: int
     axes: List[str]
     requested: np.ndarray

@@ -327,7 +327,8 @@ py::dict solve(const ModelHandle& h, const py::object& q, bool degrees, bool str
   out["stability"] = solver.stable();
   out["girdle"] = solver.balanced();
   out["cause"] = solver.infeasible_cause();
-  out["objective"] = s.objective;
+  out["objective"] = s.objective;  // inf where beyond a double: see objective_log10
+  out["objective_log10"] = s.objective_log10;
   out["iterations"] = s.iterations;
   out["axes"] = axis_names;
   out["requested"] = to_array(solver.requested());

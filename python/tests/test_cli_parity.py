@@ -69,6 +69,7 @@ def test_pose_matches_cli(model, cli, posture, set_args, loads, load_args):
     o = j["optimisation"]
     assert o["status"] == s.status and o["cost"] == s.cost
     assert same_printed(s.objective, o["objective"]) and o["iterations"] == s.iterations
+    assert same_printed(s.objective_log10, o["objective_log10"])
     assert ("stability" in o and o["stability"].startswith("glenohumeral stability: on")) == s.stability
     assert ("girdle" in o and o["girdle"].startswith("girdle in equilibrium: SC")) == s.girdle
     if "cause" in o:

@@ -238,9 +238,6 @@ TEST(CliInput, OptionsThatWouldChangeNothingAreRefused) {
       {"pose --torque UH=5 --exponent 3", "--exponent", "has no exponent"},
       {"pose --torque UH=5 --cost min_max --exponent 2", "--exponent", "has no exponent"},
       {"pose --torque UH=5 --axes ''", "--axes", "no axes given"},
-      {"pose --torque UH=5 --cost stress --exponent 60", "--exponent", "beyond the range of a double"},
-      {"run --motion " + kExamples + "arm_raise.mot --torques " + kExamples + "arm_raise_torques.sto --cost stress "
-       "--exponent 60 --out " + (temp_dir() / "o.csv").string(), "--exponent", "beyond the range of a double"},
       {"pose --torque UH=5 --axes ,", "--axes", "no axes given"},
       {"pose --no-weights --torque UH=5", "--no-weights", "no --hand-load"},
       {"pose --set UH=30 --set UH=40", "--set UH=40", "already given"},

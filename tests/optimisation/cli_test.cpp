@@ -91,6 +91,25 @@ void expect_bad_input(const std::string& name, const std::string& text, const st
   EXPECT_NE(r.output.find("'" + field + "'"), std::string::npos) << r.output;
 }
 
+TEST(PoseCommand, StressCostBeyondADoubleIsSolvedAndItsCostSaidInLogForm) {
+  // 600 kPa^70 is 1e404: the cost is beyond a double (1e345 here), its minimiser is not (the
+  // solver works on Σ ((σ_i/σ_max) a_i)^n). The text gives the cost as mantissa and exponent,
+  // JSON its log10.
+  for (const char* n : {"70", "100 --no-stability"}) {
+    const std::string args = std::string("pose --set UH=90 --torque UH=10 --cost stress --exponent ") + n;
+    const CliRun text = run(args);
+    ASSERT_EQ(text.status, 0) << text.output;
+    EXPECT_NE(text.output.find("beyond a double"), std::string::npos) << text.output;
+    EXPECT_EQ(text.output.find("objective inf"), std::string::npos) << text.output;
+    const CliRun json = run(args + " --json");
+    ASSERT_EQ(json.status, 0) << json.output;
+    const YAML::Node o = YAML::Load(json.output)["optimisation"];
+    EXPECT_EQ(o["status"].as<std::string>(), "optimal");
+    EXPECT_TRUE(o["objective"].IsNull()) << json.output.substr(0, 400);
+    EXPECT_GT(o["objective_log10"].as<double>(), 308.0);
+  }
+}
+
 TEST(SolveCommand, BadInputNamesFileLineAndField) {
   expect_bad_input("short_row.yaml", good_head +
       "torque_per_activation:\n  - [1, 2, 3]\n  - [1, 2]\ntorques: [1, 0]\n",

@@ -15,6 +15,7 @@
 #include "sinew/optimisation/model_problem.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
 #include "sinew/optimisation/primal_newton.hpp"
+#include "sinew/optimisation/problem_limits.hpp"
 #include "sinew/optimisation/static_optimisation.hpp"
 #include "sinew/loads/static_torques.hpp"
 
@@ -280,6 +281,66 @@ TEST(Exponents, StressCostConverges) {
     }
   }
   worst.print("stress");
+}
+
+TEST(Exponents, StressBeyondADoubleOverRandomProblems) {
+  // The stress cost at n = 60, 80, 100 with stresses of 0.05 … 5 MPa: w σ^n reaches 1e402 …
+  // 1e670 Pa^n, beyond a double, yet the minimiser is that of Σ ((σ_i/σ_max) a_i)^n. Each problem
+  // passes the input's magnitude check, ends optimal by the test's own KKT check, agrees with
+  // sum_power on the problem divided by σ_max^n (weights (σ_i/σ_max)^n, which a double holds)
+  // and with IPOPT, and reports the cost's log10, computed here term by term in log form.
+  std::mt19937 rng(61);
+  std::uniform_real_distribution<double> pcsa(2e-4, 2e-3), force(100.0, 1000.0);
+  ActivationSolver solver(axes, muscles), rescaled_solver(axes, muscles);
+  Worst worst;
+  int beyond = 0;
+  double worst_activation = 0.0, worst_log = 0.0;
+  for (double n : {60.0, 80.0, 100.0}) {
+    for (int k = 0; k < kProblemsPerExponent / 2; ++k) {
+      Instance x = instance(rng, n, k);
+      ActivationProblem& p = x.problem;
+      p.cost = Cost::stress;
+      p.weights.resize(0);
+      p.pcsa.resize(muscles);
+      p.max_force.resize(muscles);
+      for (int i = 0; i < muscles; ++i) {
+        p.pcsa[i] = pcsa(rng);
+        p.max_force[i] = force(rng);
+      }
+      EXPECT_EQ(check_magnitudes(p), "") << n;
+      const Eigen::VectorXd stress = p.max_force.cwiseQuotient(p.pcsa);
+      const double largest = stress.maxCoeff();
+      x.weights = (stress / largest).array().pow(n).matrix();
+      check(solver, x, n, k < 3, worst);
+      if (HasFatalFailure()) return;
+      const ActivationSolution& s = solver.solution();
+      // log10 Σ σ_i^n a_i^n = n log10 σ_max + log10 Σ (σ_i a_i / σ_max)^n.
+      double sum = 0.0;
+      for (int i = 0; i < muscles; ++i) sum += std::pow(stress[i] * s.activations[i] / largest, n);
+      const double log10_cost = n * std::log10(largest) + std::log10(sum);
+      EXPECT_NEAR(s.objective_log10, log10_cost, 1e-9 * std::abs(log10_cost)) << n;
+      worst_log = std::max(worst_log, std::abs(s.objective_log10 - log10_cost));
+      if (log10_cost > std::log10(std::numeric_limits<double>::max())) {
+        EXPECT_TRUE(std::isinf(s.objective)) << n;
+        ++beyond;
+      } else {
+        EXPECT_NEAR(std::log10(s.objective), log10_cost, 1e-9 * std::abs(log10_cost)) << n;
+      }
+      ActivationProblem rescaled = p;
+      rescaled.cost = Cost::sum_power;
+      rescaled.weights = x.weights;
+      const ActivationSolution& r = rescaled_solver.solve(rescaled);
+      ASSERT_EQ(r.status, SolveStatus::optimal) << n << ": " << r.reason;
+      const double difference = (r.activations - s.activations).lpNorm<Eigen::Infinity>();
+      EXPECT_LT(difference, ipopt_tolerance) << n;
+      worst_activation = std::max(worst_activation, difference);
+      EXPECT_NEAR(r.objective_log10 + n * std::log10(largest), s.objective_log10, 1e-9 * s.objective_log10) << n;
+    }
+  }
+  worst.print("stress, n = 60 … 100");
+  std::printf("  %d of %d costs beyond a double; |a - a_sum_power| %.2g, |log10 cost error| %.2g\n", beyond,
+              worst.instances, worst_activation, worst_log);
+  EXPECT_GT(beyond, worst.instances / 2);  // the class the test is about
 }
 
 }  // namespace

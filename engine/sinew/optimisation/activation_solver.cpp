@@ -234,10 +234,12 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
     solution_.torque_residual -= problem.torques;
   }
   solution_.objective = 0.0;
+  solution_.objective_log10 = -std::numeric_limits<double>::infinity();
   if (solution_.status == SolveStatus::optimal) {
     if (problem.cost == Cost::min_max) {
       for (Eigen::Index i = 0; i < muscles_; ++i)
         solution_.objective = std::max(solution_.objective, weight(problem, i) * solution_.activations[i]);
+      solution_.objective_log10 = std::log10(solution_.objective);
     } else {
       double beta = 0.0, f = 0.0;
       for (Eigen::Index i = 0; i < muscles_; ++i) beta = std::max(beta, kappa_[i] * solution_.activations[i]);
@@ -246,7 +248,10 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
           const double y = kappa_[i] * solution_.activations[i] / beta;
           f += p == 2.0 ? y * y : std::pow(y, p);
         }
-        solution_.objective = std::exp(log_scale + p * std::log(beta) + std::log(f));
+        // In log form first: the cost itself may exceed a double (stress, n >= 60).
+        const double log_cost = log_scale + p * std::log(beta) + std::log(f);
+        solution_.objective_log10 = log_cost / std::log(10.0);
+        solution_.objective = std::exp(log_cost);
       }
     }
   }

@@ -64,8 +64,9 @@ struct ActivationSolution {
   // axis_multipliers = exp(cost_log_scale) scaled_multipliers.
   Eigen::VectorXd scaled_multipliers;  // [axes]
   double cost_log_scale = 0.0;         // log max_i w_i a_i^p
-  double objective = 0.0;            // the chosen cost at the activations (may overflow to inf,
-                                     // e.g. stress in Pa^n with n = 100)
+  double objective = 0.0;            // the chosen cost at the activations (inf where it exceeds
+                                     // a double, e.g. stress in Pa^n with n = 100: see log10)
+  double objective_log10 = 0.0;      // log10 of objective, finite for every exponent (-inf at 0)
   int iterations = 0;
   Eigen::VectorXd inequality_multipliers;  // [inequalities] >= 0, of G a <= g (cost units per
                                            // unit of g); empty without inequalities

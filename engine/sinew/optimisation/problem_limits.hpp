@@ -9,9 +9,10 @@
 
 namespace sinew {
 
-// "" when fine, else what is wrong, naming the fields. Checks the stress cost's weights
-// w_i · (F_max,i / PCSA_i)^n (Crowninshield & Brand 1981, as activation_solver.cpp forms them):
-// each must be a positive normal double.
+// "" when fine, else what is wrong, naming the fields. Checks the stress cost's scales
+// w_i^(1/n) · F_max,i / PCSA_i (Crowninshield & Brand 1981) in the normalised form the solver
+// uses (power_form in activation_solver.hpp): each over the largest must be a positive normal
+// double. The weights w_i (F_max,i / PCSA_i)^n themselves need not be (1 MPa^60 = 1e360).
 std::string check_magnitudes(const ActivationProblem& problem);
 
 }  // namespace sinew
