@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <vector>
+
+#include <coin/ClpSimplex.hpp>
 
 #include "sinew/optimisation/scaling.hpp"
 
@@ -273,7 +277,7 @@ void DenseLp::phase_two(const Eigen::Ref<const Eigen::VectorXd>& c) {
 
 void DenseLp::basis(LpBasis& out) const {
   out.valid = false;
-  if (!optimal_) return;
+  if (!optimal_ || by_clp_) return;  // (CLP's answer leaves no tableau basis)
   for (int i = 0; i < rows_; ++i) {
     if (basis_[i] >= cols_) return;  // an artificial left basic (at zero): no warm start from it
     out.basic[i] = basis_[i];
@@ -314,6 +318,7 @@ LpStatus DenseLp::solve(const Eigen::Ref<const Eigen::MatrixXd>& E,
   rows_ = static_cast<int>(E.rows());
   cols_ = static_cast<int>(E.cols());
   iterations_ = 0;
+  by_clp_ = false;
   check_ = LpCheck{};
   // Scaled units: Ê = diag(row) E diag(col), b̂ = row b, x = col x̂, ĉ = col c · cost factor.
   if (!keep_scaling) {
@@ -342,21 +347,28 @@ LpStatus DenseLp::solve(const Eigen::Ref<const Eigen::MatrixXd>& E,
       warm_started_ = infeasible_row(target) < 0 || dual_repair();
     }
   }
+  LpStatus phase_one = LpStatus::optimal;  // (warm: phase 1 skipped)
   if (!warm_started_) {
     const double scale = start_phase_one(lower, upper, [&](int j) {
       return start && (*start)[j] - lower[j] > upper[j] - (*start)[j];
     });
-    const LpStatus status = run();
-    if (status != LpStatus::optimal) return certify(status, E, b, c, lower, upper);
-    if (x_.segment(cols_, rows_).sum() > feasibility_tolerance * scale) {
+    phase_one = run();
+    if (phase_one != LpStatus::optimal) {
+      phase_one = certify(phase_one, E, b, c, lower, upper);
+    } else if (x_.segment(cols_, rows_).sum() > feasibility_tolerance * scale) {
       scaled_duals(duals_.head(rows_), true);
-      return certify(LpStatus::infeasible, E, b, c, lower, upper);
+      phase_one = certify(LpStatus::infeasible, E, b, c, lower, upper);
+    } else {
+      phase_two(c);
     }
-    phase_two(c);
   }
-  LpStatus status = run();
-  if (status == LpStatus::optimal) scaled_duals(duals_.head(rows_), false);
-  status = certify(status, E, b, c, lower, upper);
+  // (a phase 1 that ends unverified, by cycling or an unproven ray, is rescued as phase 2 is)
+  LpStatus status = phase_one;
+  if (phase_one == LpStatus::optimal) {
+    status = run();
+    if (status == LpStatus::optimal) scaled_duals(duals_.head(rows_), false);
+    status = certify(status, E, b, c, lower, upper);
+  }
   if (warm_started_ && status != LpStatus::optimal) {
     // What a warm start did not settle, a cold one decides (the same scaling: same E and |c|).
     const int warm_iterations = iterations_;
@@ -378,8 +390,9 @@ LpStatus DenseLp::rescue_solve(LpStatus status, const Eigen::Ref<const Eigen::Ma
   // can drift or end on a near-singular basis: over 400 random postures of the default model
   // with the girdle and the cone, 70 of the 3200 feasible-range LPs ended unverified (E x = b
   // missed by 1e-3 or more, multipliers of 1e15, or cycling to the iteration limit); with
-  // these restarts 8 do (lp_test.cpp). First the final basis, refactored from E (as a warm
-  // start, which then finishes by the primal or the dual simplex); then the plain bounds.
+  // these restarts 8 ranges still did (lp_test.cpp). First the final basis, refactored from E
+  // (as a warm start, which then finishes by the primal or the dual simplex); then the plain
+  // bounds; then CLP (solve_by_clp), which settles the rest: 10 LPs there, every answer verified.
   const int spent = iterations_;
   rescuing_ = true;
   rescue_.basic.resize(static_cast<std::size_t>(rows_));
@@ -403,7 +416,57 @@ LpStatus DenseLp::rescue_solve(LpStatus status, const Eigen::Ref<const Eigen::Ma
   }
   rescuing_ = false;
   iterations_ = spent + rescued;
+  if (status != LpStatus::optimal && status != LpStatus::infeasible) status = solve_by_clp(E, b, c, lower, upper);
   return status;
+}
+
+LpStatus DenseLp::solve_by_clp(const Eigen::Ref<const Eigen::MatrixXd>& E, const Eigen::Ref<const Eigen::VectorXd>& b,
+                               const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& lower,
+                               const Eigen::Ref<const Eigen::VectorXd>& upper) {
+  // Where every restart of the tableau stays unverified: COIN-OR CLP's dual simplex, whose
+  // factorised basis does not drift, on the caller's own numbers; its answer (x, y) goes
+  // through the same certificate as the tableau's. Allocates (CLP's model): only here.
+  std::vector<CoinBigIndex> start(static_cast<std::size_t>(cols_) + 1);
+  std::vector<int> index;
+  std::vector<double> value;
+  for (int j = 0; j < cols_; ++j) {
+    start[static_cast<std::size_t>(j)] = static_cast<CoinBigIndex>(index.size());
+    for (int i = 0; i < rows_; ++i)
+      if (E(i, j) != 0.0) index.push_back(i), value.push_back(E(i, j));
+  }
+  start[static_cast<std::size_t>(cols_)] = static_cast<CoinBigIndex>(index.size());
+  const std::vector<double> col_lower(lower.data(), lower.data() + cols_), col_upper(upper.data(), upper.data() + cols_),
+      cost(c.data(), c.data() + cols_), rhs(b.data(), b.data() + rows_);
+  ClpSimplex clp;
+  clp.setLogLevel(0);
+  clp.loadProblem(cols_, rows_, start.data(), index.data(), value.data(), col_lower.data(), col_upper.data(),
+                  cost.data(), rhs.data(), rhs.data());
+  clp.setPrimalTolerance(1e-10);
+  clp.setDualTolerance(1e-10);
+  clp.dual();
+  iterations_ += clp.numberIterations();
+  by_clp_ = true;
+  if (clp.isProvenOptimal()) {
+    // CLP's row duals y have reduced costs c - Eᵀy, the convention of duals().
+    for (int j = 0; j < cols_; ++j) solution_[j] = std::clamp(clp.getColSolution()[j], lower[j], upper[j]);
+    for (int i = 0; i < rows_; ++i) duals_[i] = clp.getRowPrice()[i];
+    objective_ = c.dot(solution_.head(cols_));
+    return verify(E, b, c, lower, upper);
+  }
+  if (clp.isProvenPrimalInfeasible()) {
+    // The ray's sign convention aside, the Farkas margin decides (either sign may be the proof).
+    const std::unique_ptr<double[]> ray(clp.infeasibilityRay());
+    if (ray) {
+      for (int i = 0; i < rows_; ++i) duals_[i] = ray[static_cast<std::size_t>(i)];
+      check_.farkas = farkas_margin(E, b, lower, upper, duals_.head(rows_));
+      if (!(check_.farkas > tolerances.farkas)) {
+        duals_.head(rows_) = -duals_.head(rows_);
+        check_.farkas = farkas_margin(E, b, lower, upper, duals_.head(rows_));
+      }
+      if (check_.farkas > tolerances.farkas) return LpStatus::infeasible;
+    }
+  }
+  return LpStatus::not_verified;
 }
 
 void DenseLp::scaled_duals(Eigen::Ref<Eigen::VectorXd> y, bool phase_one) const {
@@ -429,6 +492,12 @@ LpStatus DenseLp::certify(LpStatus status, const Eigen::Ref<const Eigen::MatrixX
     return check_.farkas > tolerances.farkas ? LpStatus::infeasible : LpStatus::not_verified;
   }
   if (status != LpStatus::optimal) return status;
+  return verify(E, b, c, lower, upper);
+}
+
+LpStatus DenseLp::verify(const Eigen::Ref<const Eigen::MatrixXd>& E, const Eigen::Ref<const Eigen::VectorXd>& b,
+                         const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& lower,
+                         const Eigen::Ref<const Eigen::VectorXd>& upper) {
   check_.residual = relative_residual(E, b, solution_.head(cols_), check_residual_.head(rows_));
   check_.bounds = bound_violation(solution_.head(cols_), lower, upper);
   const LpGap gap = lp_gap(E, b, c, lower, upper, solution_.head(cols_), duals_.head(rows_));

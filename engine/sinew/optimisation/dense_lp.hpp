@@ -6,13 +6,15 @@
 // sized for static optimisation (a few rows, tens of columns): the feasible ranges of the
 // axes and the min/max criterion. Phase 1 starts from one artificial per row. The
 // tableau is kept whole (rows x (cols + rows)): at these sizes a dense pivot costs less than
-// bookkeeping a factorisation. Workspace sized at construction; solving allocates nothing.
+// bookkeeping a factorisation. Workspace sized at construction.
 //
 // Rows and columns are equilibrated (Ruiz, scaling.hpp) and the cost normalised before the
 // simplex runs, and every status is checked afterwards in the caller's units
 // (certificates.hpp): optimal only when E x = b holds row by row, the bounds hold and the
 // duality gap of (x, y) is small; infeasible only when phase 1's duals form a verified
 // Farkas ray. Anything else is not_verified, with the measured numbers in check().
+// Solving allocates nothing but in the last resort of a cold solve whose restarts all fail
+// their check (COIN-OR CLP, solve()).
 #include <Eigen/Core>
 #include <vector>
 
@@ -52,7 +54,9 @@ class DenseLp {
   // (warm_started()); otherwise the solve starts as without it. Either way the answer is
   // certified as below, so a warm start changes the pivots, not what is claimed. A cold
   // answer that fails its check (a drifted tableau, or cycling to max_iterations) is solved
-  // again from its own basis refactored from E, then from the plain bounds (no start).
+  // again from its own basis refactored from E, then from the plain bounds (no start), and
+  // where those stay unverified by COIN-OR CLP, whose answer is certified the same way (this
+  // last resort allocates).
   LpStatus solve(const Eigen::Ref<const Eigen::MatrixXd>& E,
                  const Eigen::Ref<const Eigen::VectorXd>& b,
                  const Eigen::Ref<const Eigen::VectorXd>& c,
@@ -85,6 +89,11 @@ class DenseLp {
                         const Eigen::VectorXd* start);
   LpBasis rescue_;    // the failed solve's final basis, refactored from E (capacity: max sizes)
   bool rescuing_ = false;
+  // Where the restarts stay unverified too: CLP's answer, certified as the tableau's (allocates).
+  LpStatus solve_by_clp(const Eigen::Ref<const Eigen::MatrixXd>& E, const Eigen::Ref<const Eigen::VectorXd>& b,
+                        const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& lower,
+                        const Eigen::Ref<const Eigen::VectorXd>& upper);
+  bool by_clp_ = false;  // the last answer is CLP's (no basis to give)
   LpStatus run();
   // Phase 1's start: nonbasic columns at the bound `high` picks, one artificial per row
   // carrying the residual. Returns the scale of the rows (phase 1's feasibility test).
@@ -104,6 +113,11 @@ class DenseLp {
   void price();   // reduced costs d = c - Tᵀ c_B
   void refine();  // basic values recomputed from the residual of E x = b
   void scaled_duals(Eigen::Ref<Eigen::VectorXd> y, bool phase_one) const;
+  // The optimality claim of solution_ and duals_ (the caller's units): E x = b row by row, the
+  // bounds, and the duality gap.
+  LpStatus verify(const Eigen::Ref<const Eigen::MatrixXd>& E, const Eigen::Ref<const Eigen::VectorXd>& b,
+                  const Eigen::Ref<const Eigen::VectorXd>& c, const Eigen::Ref<const Eigen::VectorXd>& lower,
+                  const Eigen::Ref<const Eigen::VectorXd>& upper);
   // Unscales x and y and checks the claim in the caller's units.
   LpStatus certify(LpStatus status, const Eigen::Ref<const Eigen::MatrixXd>& E,
                    const Eigen::Ref<const Eigen::VectorXd>& b,
