@@ -10,6 +10,8 @@
 #include <random>
 
 #include "reference_solvers.hpp"
+#include "sinew/batch/run_motion.hpp"
+#include "sinew/io/read_table.hpp"
 #include "sinew/evaluate.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/optimisation/model_problem.hpp"
@@ -452,6 +454,41 @@ TEST(Exponents, DefaultModelPoseUpToExponentOneHundred) {
     EXPECT_LE(s.activations.maxCoeff(), 1.0);
     EXPECT_LT(kkt_error_with_rows(so.problem, p, s), kkt_tolerance) << p << ", " << stability;
   }
+}
+
+// `sinew run --motion examples/arm_raise.mot --hand-load examples/arm_raise_hand_load.csv --cost
+// sum_power --exponent 100`, frame by frame as the run solves them (warm-started along the motion):
+// every frame optimal by the test's own KKT check. At t = 0.44 s the coarse answer of the block
+// split stalled (an elbow muscle of negligible cost zigzagging to the primal method's iteration
+// limit) and was not split: not_converged before the split from a stalled coarse answer.
+TEST(Exponents, ArmRaiseUnderAHandLoadAtExponentOneHundred) {
+  const Model model = load_default_model();
+  const std::string examples = SINEW_SOURCE_DIR "/examples/";
+  const Motion motion = motion_from_table(model, read_table(examples + "arm_raise.mot"), AngleUnit::degrees);
+  const HandLoadSeries hand = hand_loads_from_table(read_table(examples + "arm_raise_hand_load.csv"), motion);
+  RunLoads loads;
+  loads.hand = &hand;
+  RunSettings settings;
+  settings.cost = Cost::sum_power;
+  settings.exponent = 100.0;
+  StaticOptimisation so = make_run_optimisation(model, settings, loads);
+  Data data = make_data(model);
+  Eigen::VectorXd torques = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
+  double worst = 0.0;
+  for (int f = 0; f < motion.frames(); ++f) {
+    evaluate_frame(model, motion, f, data);
+    const double* h = hand.frame(f);
+    const HandLoad load{Vec3(h[0], h[1], h[2]), Vec3(h[3], h[4], h[5])};
+    static_torques(model, data, load, true, torques);
+    const ActivationSolution& s = solve_static_optimisation(model, data, torques, load, true, so);
+    ASSERT_EQ(s.status, SolveStatus::optimal) << "t " << motion.time[static_cast<std::size_t>(f)] << ": " << s.reason;
+    EXPECT_LT(torque_error(so.problem.torque_per_activation, so.problem.torques, s.activations), kkt_tolerance) << f;
+    const double e = kkt_error_with_rows(so.problem, 100.0, s);
+    EXPECT_LT(e, kkt_tolerance) << f;
+    worst = std::max(worst, e);
+  }
+  std::printf("arm_raise at p = 100: %d frames optimal, worst KKT (the test's own, with the rows) %.2g\n",
+              motion.frames(), worst);
 }
 
 }  // namespace

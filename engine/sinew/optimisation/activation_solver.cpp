@@ -495,13 +495,20 @@ bool ActivationSolver::solve_by_blocks(const ActivationProblem& problem, double 
     primal_.own_scale_floor = attempt % 3 == 2 ? 0.0 : own_scale_floor;
     primal_.separate_torque_step = attempt % 3 == 1;
     last_primal_ = PrimalStatus::stalled;
+    last_primal_beta_ = 0.0;  // (set by solve_primal: whether a coarse answer was reached at p)
     if (attempt < 3) {
       y_ = barrier_point_;
       if (cross_over(problem, p, log_scale)) return true;
     } else if (settings.exponent_continuation) {
       if (solve_by_continuation(problem, p, log_scale)) return true;
     }
-    if (last_primal_ != PrimalStatus::converged) continue;
+    // A coarse answer that stalled is split too: what stalls is often the block itself (along
+    // examples/arm_raise at p = 100, the anconeus, at 0.47 of the largest activation and so of
+    // 1e-33 of its cost, zigzags by 1e-4 each step, a move the line search over the whole cost
+    // cannot see, until the iteration limit, and the infraspinatus with it), while the muscles
+    // outside it are settled. The joined answer is checked as any other, so a split from an
+    // unsettled answer can only fail, never pass wrongly.
+    if (!(last_primal_beta_ > 0.0)) continue;
     const Eigen::VectorXd coarse_a = solution_.activations, coarse_nu = nu_;
     for (double weight : block_weights) {
       if (split_block(problem, p, log_scale, weight)) return true;
