@@ -401,19 +401,22 @@ TEST(Exponents, FinishFromTheBarrierPointBeyondItsReach) {
   }
 }
 
-// The test's own KKT check of min Σ a^p s.t. A a = τ, G a <= g, 0 <= a <= 1 at (a, ν, λ), in
-// the cost's own units (as inequalities_test.cpp): bound multipliers z = ∇f − Aᵀν + Gᵀλ, their
-// complementarity relative to each muscle's own terms; λ >= 0, G a <= g and λ_k (g_k − G_k a) = 0
-// relative to the row's terms.
+// The test's own KKT check of min Σ a^p s.t. A a = τ, G a <= g, 0 <= a <= 1 at (a, ν, λ), for
+// the cost over its largest term, Σ (a/β)^p with β = max a (as inequalities_test.cpp, but so
+// that at p = 100 no term falls into the subnormal range, where a^99 of a = 6e-4 keeps only a
+// few digits): bound multipliers z = ∇f − Aᵀν + Gᵀλ, their complementarity relative to each
+// muscle's own terms; λ >= 0, G a <= g and λ_k (g_k − G_k a) = 0 relative to the row's terms.
+// ν is the solution's scaled_multipliers, λ its inequality_multipliers over β^p.
 double kkt_error_with_rows(const ActivationProblem& problem, double p, const ActivationSolution& s) {
   const Eigen::MatrixXd& A = problem.torque_per_activation;
   const Eigen::MatrixXd& G = problem.inequality_matrix;
   const Eigen::VectorXd& a = s.activations;
-  const Eigen::VectorXd& nu = s.axis_multipliers;
-  const Eigen::VectorXd& lambda = s.inequality_multipliers;
+  const double beta = a.maxCoeff();
+  const Eigen::VectorXd& nu = s.scaled_multipliers;
+  const Eigen::VectorXd lambda = s.inequality_multipliers * std::exp(-p * std::log(beta));
   double worst = 0.0;
   for (Eigen::Index i = 0; i < A.cols(); ++i) {
-    const double grad = p * std::pow(a[i], p - 1.0);
+    const double grad = p / beta * std::pow(a[i] / beta, p - 1.0);
     const double scale = grad + A.col(i).cwiseAbs().dot(nu.cwiseAbs()) + G.col(i).cwiseAbs().dot(lambda.cwiseAbs());
     const double z = grad - A.col(i).dot(nu) + G.col(i).dot(lambda);
     if (scale > 0.0) worst = std::max(worst, (z > 0.0 ? z * a[i] : -z * (1.0 - a[i])) / scale);
