@@ -8,6 +8,7 @@
 #include "sinew/model/load_model.hpp"
 #include "sinew/optimisation/posture_solve.hpp"
 #include "sinew/optimisation/activation_solver.hpp"
+#include "sinew/optimisation/dense_lp.hpp"
 #include "sinew/optimisation/feasible_range.hpp"
 
 namespace sinew {
@@ -149,6 +150,40 @@ TEST(FeasibleRanges, OnTheDefaultModelWithTheGirdleAndTheConeAgreeWithClp) {
               unsettled, compared);
   EXPECT_GT(ranges, 3000);
   EXPECT_EQ(unsettled, 0);
+}
+
+// The last resort of a cold solve whose tableau and restarts all stay unverified: with one
+// simplex pivot allowed, every solve of the tableau ends at the iteration limit, so each answer
+// below is CLP's, claimed only through the tableau's own certificate (E x = b, bounds, duality
+// gap; or a Farkas ray). Random feasible LPs: optimal, gap within the tolerance, and the optimum
+// of the test's own CLP call; made infeasible by a row no box point meets: infeasible.
+TEST(DenseLp, WhereEveryRestartStaysUnverifiedClpAnswersAndIsCertified) {
+  std::mt19937 rng(12);
+  std::normal_distribution<double> cost(0.0, 1.0);
+  DenseLp lp(axes, muscles);
+  lp.max_iterations = 1;
+  const Eigen::VectorXd lower = Eigen::VectorXd::Zero(muscles), upper = Eigen::VectorXd::Ones(muscles);
+  for (int k = 0; k < 20; ++k) {
+    const test::RandomProblem r = test::random_feasible(rng, axes, muscles);
+    Eigen::VectorXd c(muscles);
+    for (int i = 0; i < muscles; ++i) c[i] = cost(rng);
+    ASSERT_EQ(lp.solve(r.A, r.tau, c, lower, upper), LpStatus::optimal) << k;
+    EXPECT_LE(lp.check().gap, lp.tolerances.gap) << k;
+    EXPECT_LE(lp.check().residual, lp.tolerances.torque) << k;
+    Eigen::VectorXd x;
+    double reference = 0.0;
+    ASSERT_EQ(test::clp_solve(r.A, r.tau, r.tau, c, lower, upper, x, reference), test::ClpResult::optimal);
+    EXPECT_NEAR(lp.objective(), reference, 1e-8 * (1.0 + std::abs(reference))) << k;
+    LpBasis basis;
+    basis.basic.resize(axes);
+    basis.at_upper.resize(muscles);
+    lp.basis(basis);
+    EXPECT_FALSE(basis.valid);  // no tableau basis to warm-start from
+    Eigen::VectorXd tau = r.tau;
+    tau[0] = r.A.row(0).cwiseAbs().sum() + 1.0;  // beyond every box point
+    EXPECT_EQ(lp.solve(r.A, tau, c, lower, upper), LpStatus::infeasible) << k;
+    EXPECT_GT(lp.check().farkas, lp.tolerances.farkas) << k;
+  }
 }
 
 TEST(FeasibleRanges, ReportOtherAxesInfeasible) {

@@ -392,7 +392,8 @@ LpStatus DenseLp::rescue_solve(LpStatus status, const Eigen::Ref<const Eigen::Ma
   // missed by 1e-3 or more, multipliers of 1e15, or cycling to the iteration limit); with
   // these restarts 8 ranges still did (lp_test.cpp). First the final basis, refactored from E
   // (as a warm start, which then finishes by the primal or the dual simplex); then the plain
-  // bounds; then CLP (solve_by_clp), which settles the rest: 10 LPs there, every answer verified.
+  // bounds; then CLP (solve_by_clp), which settles the rest (10 LPs there without the conoid
+  // ligament, 1 with it; every answer verified).
   const int spent = iterations_;
   rescuing_ = true;
   rescue_.basic.resize(static_cast<std::size_t>(rows_));
