@@ -285,6 +285,23 @@ TEST(Exponents, StressCostConverges) {
   worst.print("stress");
 }
 
+TEST(Exponents, StressScalesUnrepresentableEvenNormalisedAreRefused) {
+  // κ_i = w_i^(1/n) σ_i over the largest must be a normal double: a weight of 1e-320 (subnormal)
+  // at n = 1.5 gives κ ≈ 1e-213, fine; at n = 1.01 … its log ratio -729 is below DBL_MIN's.
+  ActivationProblem p;
+  p.cost = Cost::stress;
+  p.pcsa = Eigen::VectorXd::Constant(2, 1e-3);
+  p.max_force = Eigen::VectorXd::Constant(2, 600.0);
+  p.weights = Eigen::Vector2d(1.0, 1e-320);
+  p.exponent = 1.5;
+  EXPECT_EQ(check_magnitudes(p), "");
+  p.exponent = 1.01;
+  EXPECT_NE(check_magnitudes(p).find("even in normalised form"), std::string::npos) << check_magnitudes(p);
+  p.weights.resize(0);  // equal stresses: κ = 1 for every exponent
+  p.exponent = 100.0;
+  EXPECT_EQ(check_magnitudes(p), "");
+}
+
 TEST(Exponents, StressBeyondADoubleOverRandomProblems) {
   // The stress cost at n = 60, 80, 100 with stresses of 0.05 … 5 MPa: w σ^n reaches 1e402 …
   // 1e670 Pa^n, beyond a double, yet the minimiser is that of Σ ((σ_i/σ_max) a_i)^n. Each problem
