@@ -94,6 +94,33 @@ void ranges(benchmark::State& state, bool constrained) {
   state.counters["pivots"] = r.iterations();
 }
 
+// The studio's load drag at the default posture (arm hanging, no load): the request about the
+// first of the seed's axes (SC.x) stepped between 0.1 N·m and none each frame, as
+// `sinew-studio --measure-change load` does, with the girdle and stability. At no load the
+// answer is a = 0 and every multiplier is zero, which the next request warm-starts from.
+void BM_WarmLoadDragAtRest(benchmark::State& state) {
+  const Frames& in = frames();
+  Data rest = make_data(in.model);  // the model's default posture, as the studio opens
+  evaluate(in.model, rest);
+  StaticOptimisation so = make_static_optimisation(in.model, rest, {});
+  Eigen::VectorXd torques = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(in.model.coordinates.size()));
+  const int sc_x = in.model.coordinate_index("SC.x");
+  int f = 0;
+  long solves = 0, optimal = 0, iterations = 0;
+  for (auto _ : state) {
+    torques[sc_x] = f % 2 == 0 ? 0.1 : 0.0;
+    const ActivationSolution& s = solve_static_optimisation(in.model, rest, torques, HandLoad{}, false, so);
+    benchmark::DoNotOptimize(s.activations.data());
+    optimal += s.status == SolveStatus::optimal;
+    iterations += s.iterations;
+    ++solves;
+    ++f;
+  }
+  state.counters["optimal_share"] = static_cast<double>(optimal) / static_cast<double>(solves);
+  state.counters["iterations"] = static_cast<double>(iterations) / static_cast<double>(solves);
+}
+BENCHMARK(BM_WarmLoadDragAtRest)->Unit(benchmark::kMicrosecond);
+
 void BM_RangesSevenAxes(benchmark::State& state) { ranges(state, false); }
 BENCHMARK(BM_RangesSevenAxes)->Unit(benchmark::kMicrosecond);
 void BM_RangesGirdleStability(benchmark::State& state) { ranges(state, true); }

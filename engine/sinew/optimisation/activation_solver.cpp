@@ -168,7 +168,8 @@ ActivationSolver::ActivationSolver(int axes, int muscles, int inequalities)
       stacked_rhs_(axes + inequalities), stacked_b_(axes + inequalities), stacked_row_(axes + inequalities),
       stacked_units_(axes + inequalities), stacked_mu_(Eigen::VectorXd::Zero(axes + inequalities)),
       stacked_nu_(axes + inequalities), interior_mu_(axes + inequalities), interior_y_(muscles),
-      shrunk_stacked_b_(axes + inequalities),
+      shrunk_stacked_b_(axes + inequalities), rest_nu_(Eigen::VectorXd::Zero(axes)),
+      rest_stacked_nu_(Eigen::VectorXd::Zero(axes + inequalities)),
       feasibility_lp_(axes + inequalities, muscles + inequalities),
       feasibility_c_(Eigen::VectorXd::Zero(muscles + inequalities)) {
   block_rows_.resize(axes);
@@ -216,16 +217,11 @@ const ActivationSolution& ActivationSolver::solve(const ActivationProblem& probl
                     problem.inequality_bounds.size() != rows))
     throw std::invalid_argument("ActivationSolver::solve: inequality rows differ from the solver's");
   double p = 2.0, log_scale = 0.0;
-  if (rows != 0) {
-    if (!power_form(problem, kappa_, p, log_scale)) solve_min_max(problem);
-    else if (p == 1.0) solve_linear(problem, log_scale);
-    else solve_with_inequalities(problem, p, log_scale);
-  } else if (!power_form(problem, kappa_, p, log_scale)) {
-    solve_min_max(problem);
-  } else if (p == 1.0) {
-    solve_linear(problem, log_scale);
-  } else {
-    solve_power(problem, p, log_scale);
+  if (!power_form(problem, kappa_, p, log_scale)) solve_min_max(problem);
+  else if (p == 1.0) solve_linear(problem, log_scale);
+  else if (!solve_at_rest(problem, p, log_scale)) {
+    if (rows != 0) solve_with_inequalities(problem, p, log_scale);
+    else solve_power(problem, p, log_scale);
   }
   if (solution_.status == SolveStatus::optimal && problem.cost != Cost::min_max) {
     solution_.torque_residual = residual_;  // A a - τ at these activations, from the check
@@ -313,6 +309,32 @@ bool ActivationSolver::check_power(const ActivationProblem& problem, double p, d
     solution_.scaled_multipliers.setZero();
   }
   return true;
+}
+
+bool ActivationSolver::solve_at_rest(const ActivationProblem& problem, double p, double log_scale) {
+  // Σ (κ a)^p >= 0 vanishes only at a = 0, so where a = 0 meets the request it is the answer,
+  // priced by ν = 0. The dual method would reach it only in the limit from a warm start: its
+  // stopping test is relative to the torques in play, which vanish with a, so it stalls at its
+  // iteration limit before its cold restart finds μ = 0 (100 steps, 0.4 ms on the default model
+  // at rest). The warm start is kept: zero multipliers name no active set, and the last
+  // answer's serve the next request (a drag of a load through zero) far better.
+  if ((problem.torques.array() != 0.0).any()) return false;
+  const Eigen::Index rows = problem.inequality_matrix.rows();
+  if (rows != 0 && (problem.inequality_bounds.array() < 0.0).any()) return false;
+  solution_.activations.setZero();
+  solution_.iterations = 0;
+  bool optimal;
+  if (rows == 0) {
+    nu_.swap(rest_nu_);
+    optimal = check_power(problem, p, log_scale, 1.0);
+    nu_.swap(rest_nu_);
+  } else {
+    stack_rows(problem);  // (the check weighs the stacked rows)
+    stacked_nu_.swap(rest_stacked_nu_);
+    optimal = check_with_inequalities(problem, p, log_scale);
+    stacked_nu_.swap(rest_stacked_nu_);
+  }
+  return optimal;
 }
 
 void ActivationSolver::solve_power(const ActivationProblem& problem, double p, double log_scale) {

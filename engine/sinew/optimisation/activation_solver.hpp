@@ -72,6 +72,9 @@ class ActivationSolver {
   ActivationSolverSettings settings;
 
  private:
+  // A request that a = 0 meets (no torque asked, every inequality met at a = 0): a = 0, the
+  // least value of every power cost, checked as any answer. The warm start is left as it was.
+  bool solve_at_rest(const ActivationProblem& problem, double p, double log_scale);
   void solve_power(const ActivationProblem& problem, double p, double log_scale);
   bool solve_primal(const ActivationProblem& problem, double p, double log_scale);
   void solve_barrier(const ActivationProblem& problem, double p, double log_scale);
@@ -149,6 +152,8 @@ class ActivationSolver {
   Eigen::VectorXd stacked_rhs_, stacked_b_, stacked_row_, stacked_units_, stacked_mu_, stacked_nu_;
   Eigen::VectorXd interior_mu_, interior_y_;  // the interior point's answer while it is polished
   Eigen::VectorXd shrunk_stacked_b_;
+  // Zero multipliers for solve_at_rest's check, swapped with nu_ or stacked_nu_ while it runs.
+  Eigen::VectorXd rest_nu_, rest_stacked_nu_;
   // Phase 1 on the slack system (feasibility_margin): no cost.
   DenseLp feasibility_lp_;
   Eigen::VectorXd feasibility_c_;
