@@ -1,12 +1,14 @@
 // Static optimisation as `sinew pose` solves it (static_optimisation.hpp): the girdle in
 // equilibrium on the thorax contact and the glenoid cone, over random postures and random
 // explicit torque requests (one axis, ±15 N·m), with and without the interior-point fallback for
-// the dual method's stalls. Every claim is checked by the solver itself (certificates.hpp); what
-// is measured here is how many requests end with one.
+// the dual method's stalls (which these requests do not reach); and a load dragged through zero
+// at rest. Every claim is checked by the solver itself (certificates.hpp); what is measured here
+// is how many requests end with one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <random>
 
 #include "sinew/evaluate.hpp"
@@ -55,19 +57,54 @@ Counts solve_random_requests(bool interior_point_fallback, int requests, unsigne
   return counts;
 }
 
-TEST(StaticOptimisation, InteriorPointFallbackSolvesWhereTheDualStalls) {
+TEST(StaticOptimisation, TheDualMethodAloneSolvesWhatTheFallbackSolves) {
   const Counts with = solve_random_requests(true, 300, 7);
   const Counts without = solve_random_requests(false, 300, 7);
   std::printf("with the interior-point fallback: %d optimal, %d infeasible, %d not converged; "
               "without: %d, %d, %d\n",
               with.optimal, with.infeasible, with.not_converged, without.optimal, without.infeasible,
               without.not_converged);
-  // Measured: 204 / 93 / 0 with it, 200 / 93 / 4 without (both with the LP's phase 1 for the
-  // rays the dual does not find; docs/optimisation.md). The fallback never loses a request and
-  // solves the ones the dual leaves.
-  EXPECT_GT(with.optimal, without.optimal);
-  EXPECT_LT(with.not_converged, without.not_converged);
+  // Measured: 204 / 93 / 0 either way. Before the dual method released its ε-active rows
+  // (DualNewton::inequality_step) it stalled on 4 of these, 200 / 93 / 4 without the fallback,
+  // which IPOPT then solved (docs/optimisation.md).
+  EXPECT_EQ(without.not_converged, 0);
+  EXPECT_EQ(with.optimal, without.optimal);
+  EXPECT_EQ(with.not_converged, 0);
   EXPECT_EQ(with.infeasible, without.infeasible);
+}
+
+
+// The studio's load drag at the default posture: a torque about SC.x stepped 0.1 N·m each way
+// through zero, with the girdle and the cone. At no load every inequality row passes through
+// a = 0, the dual's warm starts sit at kinks of its piecewise-smooth dual, and without the
+// ε-active rows the projected Newton steps stalled (IPOPT then took 60-80 ms per request). Now:
+// the zero request is answered at once (a = 0), keeping the last answer's multipliers, so the
+// next 0.1 N·m starts from its own answer; every request optimal without the fallback.
+TEST(StaticOptimisation, ALoadDraggedThroughZeroAtRestNeedsNoFallback) {
+  const Model model = load_default_model();
+  Data data = make_data(model);
+  evaluate(model, data);
+  StaticOptimisation so = make_static_optimisation(model, data, {});
+  so.solver.settings.interior_point_fallback = false;
+  ASSERT_TRUE(so.girdle && so.stability);
+  Eigen::VectorXd torques = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(model.coordinates.size()));
+  const int sc_x = model.coordinate_index("SC.x");
+  const double steps[] = {0.1, 0.0, 0.1, 0.0, -0.1, 0.0, -0.1, 0.1, -0.1};
+  for (std::size_t k = 0; k < std::size(steps); ++k) {
+    torques[sc_x] = steps[k];
+    const ActivationSolution& s = solve_static_optimisation(model, data, torques, HandLoad{}, false, so);
+    ASSERT_EQ(s.status, SolveStatus::optimal) << "request " << k << " (" << steps[k] << " N·m): " << s.reason;
+    if (steps[k] == 0.0) {
+      EXPECT_EQ(s.activations.maxCoeff(), 0.0);
+      EXPECT_EQ(s.iterations, 0);
+    } else {
+      EXPECT_GT(s.activations.maxCoeff(), 0.0);
+      // The same request as two before, with only a zero one between: its own answer's start.
+      if (k >= 2 && steps[k - 2] == steps[k] && steps[k - 1] == 0.0) {
+        EXPECT_LE(s.iterations, 1) << "request " << k;
+      }
+    }
+  }
 }
 
 }  // namespace

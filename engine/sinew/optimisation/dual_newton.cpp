@@ -20,6 +20,8 @@ constexpr double max_slope_step = 10.0;
 constexpr double certificate_margin = 1e-9;
 // The nearest-torque problem weighs |a/c|² by this (columns of unit norm: a tie-break only).
 constexpr double nearest_tie_break = 1e-9;
+// The ε of the ε-active rows is at most this fraction of the largest multiplier.
+constexpr double release_fraction = 1e-4;
 }  // namespace
 
 DualNewton::DualNewton(int rows, int cols)
@@ -193,6 +195,21 @@ void DualNewton::inequality_step(const Eigen::MatrixXd& M, const Eigen::VectorXd
   // Over the rows in play only (the equalities and the binding inequalities; a slack one keeps
   // μ_k = 0 this step): their rows copied together, so the system is as small as they are.
   Eigen::Index r = 0;
+  // ε-active rows (Bertsekas 1982): a slack row whose multiplier is within ε of 0 is released
+  // this step (its μ_k taken to 0) rather than kept in the Newton system, whose step would carry
+  // it across 0 at once and be cut to nothing by the projection. ε is the distance a projected
+  // gradient step moves μ, capped relative to μ.
+  // (only where some slack row has a multiplier below 0: the warm frame loop's usual step has none)
+  double moved = 0.0;
+  bool candidates = false;
+  for (Eigen::Index k = equalities_; k < M.rows(); ++k) {
+    const double step = std::min(mu[k] + grad_[k], 0.0) - mu[k];
+    moved += step * step;
+    candidates |= mu[k] < 0.0 && grad_[k] > 0.0;
+  }
+  release_margin_ = candidates ? std::min(std::sqrt(moved + grad_.head(equalities_).squaredNorm()),
+                                          release_fraction * mu.cwiseAbs().maxCoeff())
+                               : 0.0;
   for (Eigen::Index k = 0; k < M.rows(); ++k)
     if (!held(k, mu)) {
       in_play_[static_cast<std::size_t>(r)] = static_cast<int>(k);
@@ -211,6 +228,9 @@ void DualNewton::inequality_step(const Eigen::MatrixXd& M, const Eigen::VectorXd
   auto x = compact_rhs_.head(r);
   ldlt.solveInPlace(x);
   step_.setZero();
+  if (release_margin_ > 0.0)
+    for (Eigen::Index k = equalities_; k < M.rows(); ++k)
+      if (mu[k] < 0.0 && held(k, mu)) step_[k] = -mu[k];
   for (Eigen::Index j = 0; j < r; ++j) step_[in_play_[static_cast<std::size_t>(j)]] = x[j];
 }
 

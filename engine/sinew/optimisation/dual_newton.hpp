@@ -103,8 +103,9 @@ class DualNewton {
   void project(Eigen::VectorXd& mu) const;
   // Row k is an inequality held at μ_k = 0 this step (slack: M_k y <= b_k).
   bool held(Eigen::Index k, const Eigen::VectorXd& mu) const {
-    return k >= equalities_ && mu[k] >= 0.0 && grad_[k] >= 0.0;
+    return k >= equalities_ && mu[k] >= -release_margin_ && grad_[k] >= 0.0;
   }
+  double release_margin_ = 0.0;  // ε of the ε-active rows, this step (inequality_step)
   int iterations_ = 0;
 };
 
