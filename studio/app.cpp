@@ -521,7 +521,8 @@ int run_app(const AppOptions& o) {
     if (!ImGui::GetIO().WantCaptureMouse) draw_hover(doc, app.scene, app.panels);
     ImGui::Render();
     auto t_draw = std::chrono::steady_clock::now();
-    app.renderer->draw(app.scene, app.camera, app.viewport(), app.width, app.height);
+    static const Scene kEmptyScene;
+    app.renderer->draw(o.empty_scene ? kEmptyScene : app.scene, app.camera, app.viewport(), app.width, app.height);
     if (measuring) glFinish(), draw_times.push_back(seconds_since(t_draw)), t_draw = std::chrono::steady_clock::now();
     // Hover for the next frame's tooltip, from this frame's depth (skipped while dragging).
     if (app.pointer_moved && !ImGui::GetIO().WantCaptureMouse && !ImGui::IsAnyMouseDown()) app.panels.hovered_line = hovered_line(app);

@@ -26,6 +26,7 @@ struct AppOptions {
   bool panels = true;                     // false: the 3D view only
   int measure_frames = 0;                 // >0: run this many frames, print fps, exit
   std::string measure_change = "posture"; // what each measured frame changes: posture, load, touch
+  bool empty_scene = false;               // the 3D view drawn empty (cleared only): the frame's floor
   int samples = kAutoSamples;             // multisampling: 0 off, N samples, or kAutoSamples
   std::string select_line;                // a line selected at start (its name)
   std::string colouring = "activation";   // tube colour: activation, moment_arm, max_torque

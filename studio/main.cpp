@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
                  "What each measured frame changes: posture (a drag of GH.z by 0.2 deg), load (a torque or the "
                  "hand load by a step), touch (nothing: the engine runs on an unchanged document)")
       ->check(CLI::IsMember({"posture", "load", "touch"}));
+  cli.add_flag("--empty-scene", o.empty_scene,
+               "Draw nothing in the 3D view (it is only cleared; the model is still evaluated): with "
+               "--measure-frames, the frame rate's limit on this renderer");
   CLI11_PARSE(cli, argc, argv);
   o.panels = !no_panels;
   try {

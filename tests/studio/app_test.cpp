@@ -136,6 +136,30 @@ TEST(App, ScreenshotShowsTheModelWhereTheCameraPutsIt) {
   fs::remove_all(dir);
 }
 
+// --empty-scene (the frame rate's floor under --measure-frames) clears the 3D view and draws
+// nothing in it: where the same scenario shows bone at GH and UH, the picture is background.
+TEST(App, AnEmptySceneDrawsNothingInTheView) {
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  const fs::path dir = work_dir();
+  write(dir / "posed.yaml", kScenario);
+  ASSERT_EQ(run_studio("--no-panels --empty-scene --scenario " + (dir / "posed.yaml").string() + " --screenshot " +
+                       (dir / "empty.png").string()), 0);
+  const Image img(dir / "empty.png");
+  ASSERT_EQ(img.w, 1280);
+  Document doc = make_document(load_default_model());
+  Camera cam;
+  load_scenario_text(kScenario, "scenario", doc, &cam);
+  for (std::size_t i = 0; i < doc.model.coordinates.size(); ++i)
+    if (doc.model.coordinates[i].driver == CoordinateDriver::user) doc.data.q[i] = doc.posture[i];
+  evaluate(doc.model, doc.data);
+  for (const char* joint : {"GH", "UH"}) {
+    Eigen::Vector3d px;
+    ASSERT_TRUE(cam.project(doc.data.world_T_reference[doc.model.joint_index(joint)].translation, {0, 0, 1280, 720}, px));
+    EXPECT_TRUE(img.background(int(px.x()), int(px.y()))) << joint << " at pixel " << px.transpose();
+  }
+  fs::remove_all(dir);
+}
+
 TEST(App, ScriptedWWithLeftDragRaisesGHz) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
   const fs::path dir = work_dir();
