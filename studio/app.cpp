@@ -381,7 +381,13 @@ int run_app(const AppOptions& o) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
   ImGui::StyleColorsDark();
-  ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;  // opaque panels: no blending over 60 % of the window
+  // The panels' backgrounds are cleared by the renderer (Renderer::fill) instead of drawn by
+  // ImGui: its blended, textured quads over 60 % of the window cost Mesa's software renderer
+  // 4-5 ms a frame, a scissored clear a fraction of one. Windows that set their own background
+  // alpha (the selected line's panel) keep drawing theirs in the same colour.
+  ImVec4& window_bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  const Eigen::Vector4f panel_colour(window_bg.x, window_bg.y, window_bg.z, 1.0f);
+  window_bg.w = 0.0f;
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   app.renderer = std::make_unique<Renderer>();
@@ -524,6 +530,10 @@ int run_app(const AppOptions& o) {
     static const Scene kEmptyScene;
     app.renderer->draw(o.empty_scene ? kEmptyScene : app.scene, app.camera, app.viewport(), app.width, app.height);
     if (measuring) glFinish(), draw_times.push_back(seconds_since(t_draw)), t_draw = std::chrono::steady_clock::now();
+    if (app.show_panels) {
+      Viewport panels[3];
+      app.renderer->fill(panels, panel_areas(app.width, app.height, app.playback.loaded(), panels), panel_colour, app.height);
+    }
     // Hover for the next frame's tooltip, from this frame's depth (skipped while dragging).
     if (app.pointer_moved && !ImGui::GetIO().WantCaptureMouse && !ImGui::IsAnyMouseDown()) app.panels.hovered_line = hovered_line(app);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

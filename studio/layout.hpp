@@ -37,6 +37,16 @@ inline Viewport timeline_area(int window_width, int window_height) {
   return {c.x, c.y + c.height - kTimelineHeight, c.width, kTimelineHeight};
 }
 
+// The panels' windows (controls, charts and, with a motion, the timeline), as their ImGui
+// windows are placed; returns how many of `out` are set.
+inline int panel_areas(int window_width, int window_height, bool timeline, Viewport out[3]) {
+  out[0] = {0, 0, kControlsWidth, window_height};
+  out[1] = {window_width - kChartsWidth, 0, kChartsWidth, window_height};
+  if (!timeline) return 2;
+  out[2] = timeline_area(window_width, window_height);
+  return 3;
+}
+
 // The activations-over-time plot: one row per line, one column per frame.
 inline Viewport timeline_plot(int window_width, int window_height) {
   const Viewport a = timeline_area(window_width, window_height);

@@ -359,6 +359,16 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
   glViewport(0, 0, fb_w, fb_h);
 }
 
+void Renderer::fill(const Viewport* rects, int count, const Eigen::Vector4f& colour, int fb_h) {
+  glEnable(GL_SCISSOR_TEST);
+  glClearColor(colour.x(), colour.y(), colour.z(), 1);
+  for (int k = 0; k < count; ++k) {
+    glScissor(rects[k].x, fb_h - rects[k].y - rects[k].height, rects[k].width, rects[k].height);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  glDisable(GL_SCISSOR_TEST);
+}
+
 std::optional<Eigen::Vector3d> Renderer::pick(double x, double y, const Camera& camera, const Viewport& vp,
                                               int fb_h) const {
   if (x < vp.x || y < vp.y || x >= vp.x + vp.width || y >= vp.y + vp.height) return std::nullopt;

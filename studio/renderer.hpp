@@ -25,6 +25,8 @@ class Renderer {
   // Uploads the bone meshes a scene's MeshInstances refer to (replacing any before).
   void set_bone_meshes(const BoneMeshSet& bones);
   // Draw calls issued by the last draw(), for the frame-rate report.
+  // Fills window rectangles (top-left origin) with an opaque colour by a scissored clear.
+  void fill(const Viewport* rects, int count, const Eigen::Vector4f& colour, int fb_height);
   int draw_calls() const { return draw_calls_; }
   // The world point under a window pixel, from the depth buffer; nullopt over the background.
   std::optional<Eigen::Vector3d> pick(double x, double y, const Camera& camera, const Viewport& vp,
