@@ -21,7 +21,7 @@ constexpr double certificate_margin = 1e-9;
 // The nearest-torque problem weighs |a/c|² by this (columns of unit norm: a tie-break only).
 constexpr double nearest_tie_break = 1e-9;
 // The ε of the ε-active rows is at most this fraction of the largest multiplier.
-constexpr double release_fraction = 1e-4;
+constexpr double release_fraction = 1e-6;
 }  // namespace
 
 DualNewton::DualNewton(int rows, int cols)
