@@ -94,10 +94,10 @@ void ranges(benchmark::State& state, bool constrained) {
   state.counters["pivots"] = r.iterations();
 }
 
-// The studio's load drag at the default posture (arm hanging, no load): the request about the
-// first of the seed's axes (SC.x) stepped between 0.1 N·m and none each frame, as
-// `sinew-studio --measure-change load` does, with the girdle and stability. At no load the
-// answer is a = 0 and every multiplier is zero, which the next request warm-starts from.
+// The studio's load drag at the default posture (arm hanging, no load): a request about SC.x
+// stepped between 0.1 N·m and none each frame, as `sinew-studio --measure-change load` steps its
+// first constrained axis (SC.z), with the girdle and stability. At no load the answer is a = 0
+// and every multiplier is zero, which the next request warm-starts from.
 void BM_WarmLoadDragAtRest(benchmark::State& state) {
   const Frames& in = frames();
   Data rest = make_data(in.model);  // the model's default posture, as the studio opens

@@ -74,12 +74,13 @@ TEST(StaticOptimisation, TheDualMethodAloneSolvesWhatTheFallbackSolves) {
 }
 
 
-// The studio's load drag at the default posture: a torque about SC.x stepped 0.1 N·m each way
-// through zero, with the girdle and the cone. At no load every inequality row passes through
-// a = 0, the dual's warm starts sit at kinks of its piecewise-smooth dual, and without the
-// ε-active rows the projected Newton steps stalled (IPOPT then took 60-80 ms per request). Now:
-// the zero request is answered at once (a = 0), keeping the last answer's multipliers, so the
-// next 0.1 N·m starts from its own answer; every request optimal without the fallback.
+// A load dragged at the default posture, as the studio's sliders drag it: a torque about SC.x
+// stepped 0.1 N·m each way through zero, with the girdle and the cone. At no load every
+// inequality row passes through a = 0, the dual's warm starts sit at kinks of its
+// piecewise-smooth dual, and without the ε-active rows the projected Newton steps stalled (IPOPT
+// then took 60-80 ms per request). The zero request is answered at once (a = 0), keeping the
+// last answer's multipliers, so the next 0.1 N·m starts from its own answer; every request is
+// optimal without the fallback.
 TEST(StaticOptimisation, ALoadDraggedThroughZeroAtRestNeedsNoFallback) {
   const Model model = load_default_model();
   Data data = make_data(model);
