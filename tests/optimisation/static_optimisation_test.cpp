@@ -64,7 +64,8 @@ TEST(StaticOptimisation, TheDualMethodAloneSolvesWhatTheFallbackSolves) {
               "without: %d, %d, %d\n",
               with.optimal, with.infeasible, with.not_converged, without.optimal, without.infeasible,
               without.not_converged);
-  // Measured: 204 / 93 / 0 either way. Before the dual method released its ε-active rows
+  // Measured: 221 / 76 / 0 either way with the conoid ligament held (the default), 204 / 93 / 0
+  // without it. Before the dual method released its ε-active rows
   // (DualNewton::inequality_step) it stalled on 4 of these, 200 / 93 / 4 without the fallback,
   // which IPOPT then solved (docs/optimisation.md).
   EXPECT_EQ(without.not_converged, 0);

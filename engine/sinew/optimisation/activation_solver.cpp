@@ -324,15 +324,21 @@ bool ActivationSolver::solve_at_rest(const ActivationProblem& problem, double p,
   solution_.activations.setZero();
   solution_.iterations = 0;
   bool optimal;
+  // Without an earlier answer to keep (a cold start, as at the start of a run's block), the
+  // zero multipliers become the warm start, as the dual method's cold solve of this request
+  // leaves them: a run's frames after it are then those of every earlier build to the bit.
+  const bool keep = p <= settings.dual_exponent_limit;
   if (rows == 0) {
     nu_.swap(rest_nu_);
     optimal = check_power(problem, p, log_scale, 1.0);
     nu_.swap(rest_nu_);
+    if (optimal && keep && warm_exponent_ == 0.0) nu_.setZero(), warm_exponent_ = p;
   } else {
     stack_rows(problem);  // (the check weighs the stacked rows)
     stacked_nu_.swap(rest_stacked_nu_);
     optimal = check_with_inequalities(problem, p, log_scale);
     stacked_nu_.swap(rest_stacked_nu_);
+    if (optimal && keep && stable_warm_exponent_ == 0.0) stacked_nu_.setZero(), stable_warm_exponent_ = p;
   }
   return optimal;
 }
