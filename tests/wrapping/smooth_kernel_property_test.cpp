@@ -443,7 +443,9 @@ TEST(WrapSmoothProperties, WarmStartsAlongAMotionAgreeWithColdStarts) {
 TEST(WrapSmoothProperties, FailingEllipsoidCallsDoNotDependOnTheWarmStart) {
   Rng rng;
   int failed_cold = 0, failed_warm = 0;
-  for (int n = 0; n < test::kRandomCases / 5 && failed_cold < 30; ++n) {
+  // About one such line in 300 fails (measured): 20 000 reach 30 failures, under the sanitizers
+  // too, where kRandomCases is a tenth.
+  for (int n = 0; n < 20000 && failed_cold < 30; ++n) {
     const Vec3 radii(rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5));
     const Vec3 side = rng.unit();
     Vec3 o, i;
