@@ -20,17 +20,6 @@ constexpr float kTorqueSliderRange = 30.f;  // N·m either way when no feasible 
 constexpr float kHandLoadRange = 200.f;     // N per component
 const ImVec4 kWarning(1.0f, 0.45f, 0.35f, 1.0f);
 
-// Why a coordinate has no slider.
-const char* driver_label(CoordinateDriver d) {
-  switch (d) {
-    case CoordinateDriver::user: return "set";
-    case CoordinateDriver::scapulothoracic: return "scapula solve";
-    case CoordinateDriver::coupled: return "coupled";
-    case CoordinateDriver::locked: return "locked";
-  }
-  return "?";
-}
-
 // The posing keys (interaction.cpp) name the default model's joints.
 bool posing_keys_apply(const Model& m) {
   for (const char* joint : {"SC", "GH", "UH", "UR"})
@@ -127,10 +116,10 @@ void posture_section(Editor& editor) {
     ImGui::PushID(i);
     // Angles in degrees, lengths in metres (an OpenSim model's translations), as on the command line.
     const bool angle = c.motion == CoordinateMotion::rotational;
-    const double unit = angle ? kDeg : 1.0;
+    const double unit = 1.0 / display_scale(c);
     if (c.driver != CoordinateDriver::user) {
-      ImGui::Text(angle ? "%-5s %7.1f deg  (%s)" : "%-5s %7.4f m  (%s)", c.name.c_str(), doc.data.q[i] / unit,
-                  driver_label(c.driver));
+      ImGui::Text(angle ? "%-5s %7.1f %s  (%s)" : "%-5s %7.4f %s  (%s)", c.name.c_str(), doc.data.q[i] / unit,
+                  display_unit(c), c.driver == CoordinateDriver::scapulothoracic ? "scapula solve" : to_string(c.driver));
       ImGui::PopID();
       continue;
     }

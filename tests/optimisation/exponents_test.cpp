@@ -256,26 +256,34 @@ TEST(Exponents, ObjectiveIsTheCost) {
   }
 }
 
+// A random instance made a stress problem: random PCSA (2-20 cm²) and maximum forces (100-1000 N),
+// unit weights; the caller sets the instance's weights of Σ w a^n to compare against.
+Instance stress_instance(std::mt19937& rng, double n, int k) {
+  std::uniform_real_distribution<double> pcsa(2e-4, 2e-3), force(100.0, 1000.0);
+  Instance x = instance(rng, n, k);
+  ActivationProblem& p = x.problem;
+  p.cost = Cost::stress;
+  p.weights.resize(0);
+  p.pcsa.resize(muscles);
+  p.max_force.resize(muscles);
+  for (int i = 0; i < muscles; ++i) {
+    p.pcsa[i] = pcsa(rng);
+    p.max_force[i] = force(rng);
+  }
+  return x;
+}
+
 TEST(Exponents, StressCostConverges) {
   // Crowninshield & Brand's stress criterion Σ (F/PCSA)^n on random PCSA and forces: the same
   // problem as Σ w a^n with w = (F_max/PCSA)^n, scaled here by the largest so that n = 100
   // stays finite ((F/PCSA)^100 ~ 1e600 Pa^100).
   std::mt19937 rng(31);
-  std::uniform_real_distribution<double> pcsa(2e-4, 2e-3), force(100.0, 1000.0);
   ActivationSolver solver(axes, muscles);
   Worst worst;
   for (double n : exponents) {
     for (int k = 0; k < kProblemsPerExponent / 2; ++k) {
-      Instance x = instance(rng, n, k);
+      Instance x = stress_instance(rng, n, k);
       ActivationProblem& p = x.problem;
-      p.cost = Cost::stress;
-      p.weights.resize(0);
-      p.pcsa.resize(muscles);
-      p.max_force.resize(muscles);
-      for (int i = 0; i < muscles; ++i) {
-        p.pcsa[i] = pcsa(rng);
-        p.max_force[i] = force(rng);
-      }
       const Eigen::VectorXd stress = p.max_force.cwiseQuotient(p.pcsa);
       x.weights = (stress / stress.maxCoeff()).array().pow(n).matrix();
       check(solver, x, n, k < 3 && n >= 1.5, worst);
@@ -309,23 +317,14 @@ TEST(Exponents, StressBeyondADoubleOverRandomProblems) {
   // sum_power on the problem divided by σ_max^n (weights (σ_i/σ_max)^n, which a double holds)
   // and with IPOPT, and reports the cost's log10, computed here term by term in log form.
   std::mt19937 rng(61);
-  std::uniform_real_distribution<double> pcsa(2e-4, 2e-3), force(100.0, 1000.0);
   ActivationSolver solver(axes, muscles), rescaled_solver(axes, muscles);
   Worst worst;
   int beyond = 0;
   double worst_activation = 0.0, worst_log = 0.0;
   for (double n : {60.0, 80.0, 100.0}) {
     for (int k = 0; k < kProblemsPerExponent / 2; ++k) {
-      Instance x = instance(rng, n, k);
+      Instance x = stress_instance(rng, n, k);
       ActivationProblem& p = x.problem;
-      p.cost = Cost::stress;
-      p.weights.resize(0);
-      p.pcsa.resize(muscles);
-      p.max_force.resize(muscles);
-      for (int i = 0; i < muscles; ++i) {
-        p.pcsa[i] = pcsa(rng);
-        p.max_force[i] = force(rng);
-      }
       EXPECT_EQ(check_magnitudes(p), "") << n;
       const Eigen::VectorXd stress = p.max_force.cwiseQuotient(p.pcsa);
       const double largest = stress.maxCoeff();

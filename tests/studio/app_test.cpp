@@ -104,6 +104,16 @@ show_joint_loads: false
 view: {target: [0.15, -0.25, 0.0], distance: 1.4, yaw: 20, pitch: 10}
 )";
 
+// kScenario's document, evaluated at its posture, and its camera.
+Document posed_scenario(Camera& cam) {
+  Document doc = make_document(load_default_model());
+  load_scenario_text(kScenario, "scenario", doc, &cam);
+  for (std::size_t i = 0; i < doc.model.coordinates.size(); ++i)
+    if (doc.model.coordinates[i].driver == CoordinateDriver::user) doc.data.q[i] = doc.posture[i];
+  evaluate(doc.model, doc.data);
+  return doc;
+}
+
 TEST(App, ScreenshotShowsTheModelWhereTheCameraPutsIt) {
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
   const fs::path dir = work_dir();
@@ -115,12 +125,8 @@ TEST(App, ScreenshotShowsTheModelWhereTheCameraPutsIt) {
   ASSERT_EQ(img.h, 720);
 
   // Where the engine puts the shoulder and elbow, projected with the scenario's camera.
-  Document doc = make_document(load_default_model());
   Camera cam;
-  load_scenario_text(kScenario, "scenario", doc, &cam);
-  for (std::size_t i = 0; i < doc.model.coordinates.size(); ++i)
-    if (doc.model.coordinates[i].driver == CoordinateDriver::user) doc.data.q[i] = doc.posture[i];
-  evaluate(doc.model, doc.data);
+  const Document doc = posed_scenario(cam);
   const Viewport vp{0, 0, 1280, 720};
   for (const char* joint : {"GH", "UH"}) {
     const Vec3 centre = doc.data.world_T_reference[doc.model.joint_index(joint)].translation;
@@ -146,12 +152,8 @@ TEST(App, AnEmptySceneDrawsNothingInTheView) {
                        (dir / "empty.png").string()), 0);
   const Image img(dir / "empty.png");
   ASSERT_EQ(img.w, 1280);
-  Document doc = make_document(load_default_model());
   Camera cam;
-  load_scenario_text(kScenario, "scenario", doc, &cam);
-  for (std::size_t i = 0; i < doc.model.coordinates.size(); ++i)
-    if (doc.model.coordinates[i].driver == CoordinateDriver::user) doc.data.q[i] = doc.posture[i];
-  evaluate(doc.model, doc.data);
+  const Document doc = posed_scenario(cam);
   for (const char* joint : {"GH", "UH"}) {
     Eigen::Vector3d px;
     ASSERT_TRUE(cam.project(doc.data.world_T_reference[doc.model.joint_index(joint)].translation, {0, 0, 1280, 720}, px));
