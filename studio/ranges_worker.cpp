@@ -74,10 +74,7 @@ void RangesWorker::work() {
     done_.version = version;
     done_.axes = working_axes_;
     done_.ranges = computed;
-    for (std::size_t k = 0; k < done_.ranges.size() && k < static_cast<std::size_t>(working_offsets_.size()); ++k) {
-      done_.ranges[k].min += working_offsets_[static_cast<Eigen::Index>(k)];
-      done_.ranges[k].max += working_offsets_[static_cast<Eigen::Index>(k)];
-    }
+    shift_to_requested(done_.ranges, working_offsets_);
     done_.seconds = seconds;
     finished_ = true;
     busy_ = false;

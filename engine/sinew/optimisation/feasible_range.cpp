@@ -98,4 +98,12 @@ const std::vector<AxisRange>& FeasibleRanges::compute(const Eigen::MatrixXd& A, 
   return ranges_;
 }
 
+void shift_to_requested(std::vector<AxisRange>& ranges, const Eigen::VectorXd& offsets) {
+  const std::size_t n = std::min(ranges.size(), static_cast<std::size_t>(offsets.size()));
+  for (std::size_t k = 0; k < n; ++k) {
+    ranges[k].min += offsets[static_cast<Eigen::Index>(k)];
+    ranges[k].max += offsets[static_cast<Eigen::Index>(k)];
+  }
+}
+
 }  // namespace sinew

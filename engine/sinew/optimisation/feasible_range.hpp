@@ -50,4 +50,9 @@ class FeasibleRanges {
   int iterations_ = 0, warm_starts_ = 0;
 };
 
+// Ranges computed on a problem whose right-hand sides are the requested torques less `offsets`
+// (StaticOptimisation::offsets: the girdle's contact share of each row), moved back into the
+// torques as asked. An empty `offsets` (no girdle) leaves them as they are.
+void shift_to_requested(std::vector<AxisRange>& ranges, const Eigen::VectorXd& offsets);
+
 }  // namespace sinew

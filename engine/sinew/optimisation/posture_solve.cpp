@@ -79,10 +79,7 @@ void PostureSolver::compute_ranges() {
   // Ranges within the same constraints (the contact pressing, the GH force in the cone), in the
   // torques as asked: the problem's right-hand sides plus the girdle's offsets.
   ranges_shown_ = ranges_.compute(so_.problem);
-  for (size_t k = 0; k < ranges_shown_.size(); ++k) {
-    ranges_shown_[k].min += so_.offsets[static_cast<Eigen::Index>(k)];
-    ranges_shown_[k].max += so_.offsets[static_cast<Eigen::Index>(k)];
-  }
+  shift_to_requested(ranges_shown_, so_.offsets);
   ranges_computed_ = true;
 }
 
