@@ -251,7 +251,7 @@ void BM_Sinew_SphereCylinderSphere(benchmark::State& state) {
     const SubpathSolve solve = solve_subpath(placed.start, placed.end, placed.obstacles, results, jacobian);
     benchmark::DoNotOptimize(subpath_length(placed.start, placed.end, placed.obstacles, results));
     sweeps += solve.sweeps;
-    not_converged += solve.status != PathStatus::converged;
+    not_converged += solve.status == PathStatus::not_converged;
     all_three += results[0].wrapped() && results[1].wrapped() && results[2].wrapped();
     k = (k + 1) % kFrames;
   }
@@ -325,8 +325,8 @@ bool check_same_geometry() {
     }
     all_three += mujoco_mask == 7u;
     worst = std::max(worst, std::abs(length - d->ten_length[0]));
-    not_converged += solve_subpath(placed.start, placed.end, placed.obstacles, converged, jacobian).status !=
-                     PathStatus::converged;
+    not_converged += solve_subpath(placed.start, placed.end, placed.obstacles, converged, jacobian).status ==
+                     PathStatus::not_converged;
     const double longer = d->ten_length[0] - subpath_length(placed.start, placed.end, placed.obstacles, converged);
     longer_min = std::min(longer_min, longer);
     longer_max = std::max(longer_max, longer);

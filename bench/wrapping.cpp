@@ -86,7 +86,7 @@ void BM_ThreeObstaclesWarm(benchmark::State& state) {
   for (auto _ : state) {
     const SubpathSolve solve = solve_subpath(moving(s, k++, 0.01), e, obs, res, jacobian);
     sweeps += solve.sweeps;
-    failures += solve.status != PathStatus::converged;
+    failures += solve.status == PathStatus::not_converged;
     benchmark::DoNotOptimize(res);
   }
   state.counters["sweeps"] = benchmark::Counter(static_cast<double>(sweeps), benchmark::Counter::kAvgIterations);

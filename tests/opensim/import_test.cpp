@@ -300,7 +300,7 @@ double segment_clearance(const PlacedObstacle& ob, const Vec3& a, const Vec3& b)
 }
 
 struct Census {
-  long evaluations = 0, nan = 0, exceptions = 0, not_converged = 0, kernel_not_converged = 0;
+  long evaluations = 0, nan = 0, exceptions = 0, not_converged = 0, kernel_not_converged = 0, side_rules_relaxed = 0;
   long through_unreported = 0, through_reported = 0, surface_in_neighbour = 0;
 };
 
@@ -374,12 +374,15 @@ Census census(const Model& model, int postures) {
       ++c.evaluations;
       c.nan += !std::isfinite(st.length) || !data.moment_arms.col(l).allFinite();
       c.not_converged += st.status == LineStatus::not_converged;
+      c.side_rules_relaxed += st.status == LineStatus::side_rules_relaxed;
       for (const ObstacleWrap& ow : st.obstacles) c.kernel_not_converged += ow.result.status == WrapStatus::not_converged;
       double segment_depth, surface_depth;
       line_depths(model, data, static_cast<int>(l), segment_depth, surface_depth);
       // A line whose status says so (beyond a cylinder's end, an end point inside an obstacle,
-      // not converged) may cut an obstacle; any other may not.
-      const bool reported = st.status != LineStatus::ok && st.status != LineStatus::degenerate;
+      // not converged) may cut an obstacle; any other may not (side_rules_relaxed passes some
+      // obstacle on its wrong side, outside it).
+      const bool reported = st.status != LineStatus::ok && st.status != LineStatus::degenerate &&
+                            st.status != LineStatus::side_rules_relaxed;
       if (segment_depth < -kThrough) ++(reported ? c.through_reported : c.through_unreported);
       c.surface_in_neighbour += surface_depth < -kThrough;
     }
@@ -405,10 +408,10 @@ TEST(OsimImport, RandomPosturesCensus) {
     const Model model = load_model(path);
     const Census c = census(model, postures);
     std::printf("%s: %d postures, %ld line evaluations: %ld NaN, %ld exceptions, %ld not_converged (%ld obstacle "
-                "kernels), %ld through an obstacle unreported, %ld reported, %ld surface parts inside a "
-                "neighbouring obstacle\n",
+                "kernels), %ld side_rules_relaxed, %ld through an obstacle unreported, %ld reported, %ld surface "
+                "parts inside a neighbouring obstacle\n",
                 name, postures, c.evaluations, c.nan, c.exceptions, c.not_converged, c.kernel_not_converged,
-                c.through_unreported, c.through_reported, c.surface_in_neighbour);
+                c.side_rules_relaxed, c.through_unreported, c.through_reported, c.surface_in_neighbour);
     EXPECT_EQ(c.exceptions, 0) << name;
     EXPECT_EQ(c.nan, 0) << name;
     EXPECT_EQ(c.through_unreported, 0) << name;

@@ -177,7 +177,7 @@ TEST(WrapPath, GradientEqualsUnitTensionForces) {
 
 TEST(WrapPath, RandomThreeObstaclePathsConverge) {
   test::Rng rng;
-  int wrapped_all = 0, not_converged = 0;
+  int wrapped_all = 0, not_converged = 0, relaxed = 0, relaxed_gradients = 0;
   const int cases = test::kRandomCases / 50;
   for (int n = 0; n < cases; ++n) {
     std::array<PlacedObstacle, 3> obs;
@@ -193,7 +193,36 @@ TEST(WrapPath, RandomThreeObstaclePathsConverge) {
     const Vec3 e(0.4, rng.uniform(-0.1, 0.1), rng.uniform(-0.1, 0.1));
     std::array<WrapResult, 3> res{};
     const SubpathSolve solve = solve_subpath(s, e, obs, res);
-    if (solve.status != PathStatus::converged) { ++not_converged; continue; }
+    if (solve.status == PathStatus::not_converged) { ++not_converged; continue; }
+    // A path with side rules set aside is held to the same checks: finite, continuously
+    // turning where its contacts are clean, and no free segment entering an obstacle.
+    relaxed += solve.status == PathStatus::side_rules_relaxed;
+    if (solve.status == PathStatus::side_rules_relaxed) {
+      // Still the shortest path over its touched set: the length's gradient by the start
+      // point is the unit pull of the first free segment, by central differences where the
+      // perturbed solves keep the status and the touched set.
+      Vec3 first = e;
+      for (int k = 0; k < 3; ++k)
+        if (res[k].wrapped()) {
+          first = obs[k].world_T_obstacle * res[k].entry;
+          break;
+        }
+      const Vec3 pull = unit_or_zero(s - first);
+      constexpr double h = 1e-6;
+      for (int i = 0; i < 3; ++i) {
+        std::array<WrapResult, 3> plus{}, minus{};
+        const Vec3 dh = Vec3::Unit(i) * h;
+        if (solve_subpath(s + dh, e, obs, plus).status != solve.status ||
+            solve_subpath(s - dh, e, obs, minus).status != solve.status)
+          continue;
+        bool same = true;
+        for (int k = 0; k < 3; ++k) same = same && plus[k].wrapped() == res[k].wrapped() && minus[k].wrapped() == res[k].wrapped();
+        if (!same) continue;
+        const double fd = (subpath_length(s + dh, e, obs, plus) - subpath_length(s - dh, e, obs, minus)) / (2 * h);
+        EXPECT_NEAR(fd, pull[i], 1e-6) << n << " " << i;
+        ++relaxed_gradients;
+      }
+    }
     bool all = true, clean = true;
     for (const WrapResult& r : res) {
       all = all && r.wrapped();
@@ -226,10 +255,15 @@ TEST(WrapPath, RandomThreeObstaclePathsConverge) {
       }
   }
   // Random sides force wraps against the natural side; in some of those combinations no
-  // touched set is consistent under the side and end rules (the set search finds none):
-  // 91 of the 2000 cases here (4.6%; 67 before cylinder contacts could cross a rim, whose paths
-  // switch between stationary paths over it). They are reported (not_converged), never
-  // returned as converged.
+  // touched set is consistent under the side and end rules: 91 of the 2000 cases here (4.6%;
+  // 67 before cylinder contacts could cross a rim, whose paths switch between stationary
+  // paths over it). Of those, the set search now returns the shortest set that holds with
+  // the rules of obstacles passed on their wrong side set aside (side_rules_relaxed) in RELAXED
+  // cases, leaving NOT_CONVERGED (printed below) reported, never returned as converged.
+  std::printf("%d cases: %d side_rules_relaxed (%d gradients checked), %d not_converged\n", cases, relaxed,
+              relaxed_gradients, not_converged);
+  EXPECT_GT(relaxed, 0);
+  EXPECT_GT(relaxed_gradients, relaxed);
   EXPECT_LE(not_converged, cases / 20);
   EXPECT_GT(wrapped_all, cases / 20);
 }

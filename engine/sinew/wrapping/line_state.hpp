@@ -10,7 +10,11 @@
 namespace sinew {
 
 // The worst thing any obstacle of the line reported, in increasing severity.
-enum class LineStatus { ok, degenerate, beyond_ends, endpoint_inside, not_converged };
+// In rising severity: a line's status is the worst of its obstacles' and sub-paths'.
+// side_rules_relaxed: a stretch over several obstacles passes some of them on the side their
+// rule forbids, since no path meets every rule (PathStatus::side_rules_relaxed); the path is
+// still the shortest over the obstacles it touches, clear of the others.
+enum class LineStatus { ok, degenerate, side_rules_relaxed, beyond_ends, endpoint_inside, not_converged };
 const char* to_string(LineStatus status);
 
 enum class ContactKind { origin, via, entry, exit, insertion };

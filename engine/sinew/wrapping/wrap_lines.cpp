@@ -10,6 +10,7 @@ const char* to_string(LineStatus status) {
   switch (status) {
     case LineStatus::ok: return "ok";
     case LineStatus::degenerate: return "degenerate";
+    case LineStatus::side_rules_relaxed: return "side_rules_relaxed";
     case LineStatus::beyond_ends: return "beyond_ends";
     case LineStatus::endpoint_inside: return "endpoint_inside";
     case LineStatus::not_converged: return "not_converged";
@@ -92,6 +93,7 @@ void solve_stretch(const Model& model, LineState& st, int first, int last, const
                                     : solve_subpath(a, b, std::span(placed, n), std::span(results, n));
   st.sweeps = std::max(st.sweeps, solve.sweeps);
   if (solve.status == PathStatus::not_converged) st.status = LineStatus::not_converged;
+  if (solve.status == PathStatus::side_rules_relaxed) st.status = std::max(st.status, LineStatus::side_rules_relaxed);
   for (int k = 0; k < n; ++k) {
     ObstacleWrap& ow = st.obstacles[first + k];
     ow.result = results[k];

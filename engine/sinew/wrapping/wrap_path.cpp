@@ -337,35 +337,61 @@ SubpathSolve iterate(const Vec3& start, const Vec3& end, std::span<const PlacedO
   return solve;
 }
 
-// One Jacobi pass over all obstacles: true (and res = the kernels' results) when it changes
+// Whether a left-out obstacle that its kernel would wrap between `from` and `to` is asked to
+// only by its side rule: the segment passes it on the wrong side (docs/wrapping.md, Side rule)
+// without entering it, so that the same kernel without the side leaves it straight.
+bool wrapped_only_by_side(const PlacedObstacle& ob, const Vec3& from, const Vec3& to, SubpathJacobian& memo) {
+  if (ob.side.squaredNorm() == 0.0) return false;
+  PlacedObstacle sideless = ob;
+  sideless.side = Vec3::Zero();
+  return call_kernel(sideless, from, to, nullptr, &memo).status == WrapStatus::straight;
+}
+
+enum class Verdict { holds, holds_without_sides, fails };
+
+// One Jacobi pass over all obstacles: `holds` (and res = the kernels' results) when it changes
 // no touch state and moves no tangent point by more than kTangentTolerance, i.e. res is a
-// converged solution by the same test as the iteration's.
-bool verified(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs, std::span<WrapResult> res,
-              SubpathJacobian& memo) {
+// converged solution by the same test as the iteration's; `holds_without_sides` when, besides,
+// some left-out obstacles would be wrapped, each only by its side rule (wrapped_only_by_side):
+// they are left straight.
+Verdict verified(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs, std::span<WrapResult> res,
+                 SubpathJacobian& memo) {
   const int n = static_cast<int>(obs.size());
   WrapResult next[kMaxSubpathObstacles];
+  bool sides_relaxed = false;
   for (int k = 0; k < n; ++k) {
-    next[k] = call_kernel(obs[k], point_before(k, start, obs, res), point_after(k, end, obs, res), &res[k], &memo);
-    if (next[k].wrapped() != res[k].wrapped()) return false;
+    const Vec3 from = point_before(k, start, obs, res), to = point_after(k, end, obs, res);
+    next[k] = call_kernel(obs[k], from, to, &res[k], &memo);
+    if (next[k].wrapped() != res[k].wrapped()) {
+      if (res[k].wrapped() || !wrapped_only_by_side(obs[k], from, to, memo)) return Verdict::fails;
+      next[k] = res[k];
+      sides_relaxed = true;
+      continue;
+    }
     if (next[k].wrapped() && std::max((next[k].entry - res[k].entry).norm(), (next[k].exit - res[k].exit).norm()) >
                                  kTangentTolerance)
-      return false;
+      return Verdict::fails;
   }
   std::copy(next, next + n, res.begin());
-  return true;
+  return sides_relaxed ? Verdict::holds_without_sides : Verdict::holds;
 }
 
 // When the iteration cycles (the side and end rules switch touch states and senses
 // discontinuously), solve each candidate touched set with the other obstacles left out and
 // keep the shortest solution that the full pass verifies: the touched obstacles still wrap
-// and the left-out ones are not touched (the lift-off / touch-down conditions). False if no
-// set gives one.
-bool solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs, std::span<WrapResult> res,
-                   SubpathSolve& solve, SubpathJacobian& memo) {
+// and the left-out ones are not touched (the lift-off / touch-down conditions).
+// With random sides (and in the reference models' shoulders) no set may hold: wrapping one
+// obstacle puts the next segment on another's wrong side, whose wrap the long way round lifts
+// the path off the first, and so on round a cycle. Then the shortest set that holds with those
+// side rules set aside, no free segment entering any obstacle (verified, holds_without_sides),
+// is taken: status side_rules_relaxed. not_converged if neither exists.
+PathStatus solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObstacle> obs,
+                         std::span<WrapResult> res, SubpathSolve& solve, SubpathJacobian& memo) {
   const int n = static_cast<int>(obs.size());
-  if (n > kMaxSetSearchObstacles) return false;
-  double best = std::numeric_limits<double>::infinity();
-  WrapResult best_res[kMaxSubpathObstacles];
+  if (n > kMaxSetSearchObstacles) return PathStatus::not_converged;
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  double best = kNone, best_relaxed = kNone;
+  WrapResult best_res[kMaxSubpathObstacles], best_relaxed_res[kMaxSubpathObstacles];
   for (unsigned mask = 0; mask < (1u << n); ++mask) {
     PlacedObstacle chosen[kMaxSubpathObstacles];
     WrapResult chosen_res[kMaxSubpathObstacles];
@@ -381,16 +407,24 @@ bool solve_by_sets(const Vec3& start, const Vec3& end, std::span<const PlacedObs
     WrapResult trial[kMaxSubpathObstacles];  // left-out obstacles: straight
     for (int k = 0, j = 0; k < n; ++k)
       if (mask & (1u << k)) trial[k] = chosen_res[j++];
-    if (!verified(start, end, obs, std::span(trial, n), memo)) continue;
+    const Verdict verdict = verified(start, end, obs, std::span(trial, n), memo);
+    if (verdict == Verdict::fails) continue;
     const double length = subpath_length(start, end, obs, std::span<const WrapResult>(trial, n));
-    if (length < best) {
-      best = length;
-      std::copy(trial, trial + n, best_res);
+    const bool holds = verdict == Verdict::holds;
+    if (length < (holds ? best : best_relaxed)) {
+      (holds ? best : best_relaxed) = length;
+      std::copy(trial, trial + n, holds ? best_res : best_relaxed_res);
     }
   }
-  if (!(best < std::numeric_limits<double>::infinity())) return false;
-  std::copy(best_res, best_res + n, res.begin());
-  return true;
+  if (best < kNone) {
+    std::copy(best_res, best_res + n, res.begin());
+    return PathStatus::converged;
+  }
+  if (best_relaxed < kNone) {
+    std::copy(best_relaxed_res, best_relaxed_res + n, res.begin());
+    return PathStatus::side_rules_relaxed;
+  }
+  return PathStatus::not_converged;
 }
 
 }  // namespace
@@ -422,7 +456,7 @@ SubpathSolve solve_subpath(const Vec3& start, const Vec3& end, std::span<const P
     return solve;
   }
   jacobian.touched = 0;  // made for a set that did not hold
-  if (solve_by_sets(start, end, obs, res, solve, jacobian)) solve.status = PathStatus::converged;
+  solve.status = solve_by_sets(start, end, obs, res, solve, jacobian);
   return solve;
 }
 

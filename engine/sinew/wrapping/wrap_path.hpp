@@ -64,7 +64,10 @@ double obstacle_scale(const PlacedObstacle& obstacle);
 // the obstacle's frame; drawing only (the ellipsoid's and torus's geodesics re-integrated).
 void sample_wrap(const PlacedObstacle& obstacle, const WrapResult& result, int count, std::vector<Vec3>& out);
 
-enum class PathStatus { converged, not_converged };
+// side_rules_relaxed: no touched set is consistent with every obstacle's side rule, and the
+// shortest one consistent with all but the rules of some obstacles it passes, straight and
+// outside them, on their wrong side, is returned (wrap_path.cpp, solve_by_sets).
+enum class PathStatus { converged, side_rules_relaxed, not_converged };
 
 struct SubpathSolve {
   PathStatus status = PathStatus::converged;
