@@ -383,6 +383,73 @@ TEST(WrapTorusProperties, FatTorusThroughTheHoleTakesTwoContacts) {
   EXPECT_EQ(counts.minimality_checked, 2);
 }
 
+// The finger extensors' tori of DAS4 (EDCL, EDCM, EDCR: tube 8–9 mm on a 11–12 mm ring) and
+// MoBL-ARMS 4.1 (ECRB, EDCL, EDCR), with the line's neighbours at random postures of the
+// models' census (tests/opensim, seed 7), in the torus's frame, scaled by 100 to the property
+// cases' size. The ends lie at azimuths 1.5–3 rad apart, so the path through the hole turns
+// about the axis along its throat: a helix on the saddle, one contact, or two when that helix
+// lifts off or its segment cuts the tube. Every one was not_converged before the kernel tried
+// helical starts (the meridional ones end at the wrong azimuth).
+struct ExtensorCase {
+  const char* name;
+  double ring, tube;  // m
+  Vec3 o, i;          // m, torus frame
+};
+const ExtensorCase kExtensorCases[] = {
+    {"DAS4 EDCL", 0x1.89374bc6a7efap-7, 0x1.0624dd2f1a9fcp-7, {0x1.da65b0167ff79p-6, -0x1.4d05d9f347b76p-7, -0x1.0317269f7174ep-6}, {-0x1.152a5571b8665p-6, 0x1.1da72e0adcbdcp-5, 0x1.cd33d5f61dbfp-7}},
+    {"DAS4 EDCR", 0x1.6872b020c49bap-7, 0x1.26e978d4fdf3bp-7, {0x1.40bfa97b3146ap-6, -0x1.5b90ab613262p-6, -0x1.69a7031735241p-6}, {0x1.4f62b1ca83272p-6, 0x1.23de675be0993p-5, 0x1.c1a9de034f32ep-6}},
+    {"DAS4 EDCM", 0x1.89374bc6a7efap-7, 0x1.26e978d4fdf3bp-7, {0x1.b00bd6a3b0169p-7, -0x1.6a494fd175c7p-6, -0x1.33cb4363c560fp-6}, {0x1.2dcd26ef7b874p-6, 0x1.1d411d45b7538p-5, 0x1.8e779a6f994bep-6}},
+    {"DAS4 EDCL", 0x1.89374bc6a7efap-7, 0x1.0624dd2f1a9fcp-7, {0x1.1063f148ae8bbp-5, -0x1.31b600308c9bcp-6, -0x1.b066a2fec44afp-7}, {-0x1.5420d9607415fp-6, 0x1.90987030fcc38p-6, 0x1.13d994ea99ea4p-5}},
+    {"DAS4 EDCM", 0x1.89374bc6a7efap-7, 0x1.26e978d4fdf3bp-7, {0x1.a9211a1f8aa6dp-7, -0x1.81f1fd22dac02p-6, -0x1.35a00f21cc218p-6}, {0x1.11b26f8192cb2p-6, 0x1.17e7e4e24570ep-5, 0x1.d3385293b668p-6}},
+    {"DAS4 EDCL", 0x1.89374bc6a7efap-7, 0x1.0624dd2f1a9fcp-7, {0x1.dd996ae0dd2fcp-6, -0x1.37729a18a77ap-7, -0x1.fb7b9f573f8dap-7}, {-0x1.b2463c9605236p-7, 0x1.30d41d4ebb9d2p-5, 0x1.a9b4457ad8d14p-8}},
+    {"DAS4 EDCM", 0x1.89374bc6a7efap-7, 0x1.26e978d4fdf3bp-7, {0x1.89694a6aa3747p-7, -0x1.5a226adde279ap-6, -0x1.4a85b7df25353p-6}, {0x1.077b783025648p-7, 0x1.090d1f8786f9p-5, 0x1.37771106957a4p-5}},
+    {"MoBL EDCR", 0x1.6872b020c49bap-7, 0x1.5810624dd2f1bp-7, {-0x1.2a346a7f218f4p-9, -0x1.154c6e03dc28ep-7, -0x1.c6c3f14e1689ep-6}, {0x1.4bebd00601ef4p-8, 0x1.7a77f97edfb03p-6, 0x1.9d4de4b1eaac3p-5}},
+    {"MoBL ECRB", 0x1.47ae147ae147bp-7, 0x1.0624dd2f1a9fcp-7, {-0x1.32da46316faaep-9, 0x1.f0560afd07ec9p-8, -0x1.83669f1611d9fp-7}, {-0x1.71bf860a0e747p-9, -0x1.3861dc547dfa4p-7, 0x1.cf114a9521b4ep-7}},
+    {"MoBL EDCL", 0x1.89374bc6a7efap-7, 0x1.0624dd2f1a9fcp-7, {0x1.bbb31ee410b92p-7, -0x1.3b18dc8349bap-6, -0x1.3bed78777e00cp-6}, {-0x1.308e3d73b2568p-6, 0x1.044cddce867a8p-5, 0x1.872a729b9c426p-6}},
+    {"MoBL EDCR", 0x1.6872b020c49bap-7, 0x1.5810624dd2f1bp-7, {-0x1.2f1ea0fa08b94p-9, -0x1.2dfb857b02e58p-7, -0x1.ce5ae4b947c32p-6}, {0x1.9cf1c81534768p-7, 0x1.d3d577b8e9abcp-6, 0x1.65644889dc5c4p-5}},
+};
+constexpr double kExtensorScale = 100.0;
+
+TEST(WrapTorusProperties, FingerExtensorsTurningThroughTheHole) {
+  Rng rng;
+  Counts counts;
+  int n = 0, one_contact = 0;
+  for (const ExtensorCase& e : kExtensorCases) {
+    Case c;
+    c.ob.shape = ObstacleShape::torus;
+    c.ob.ring_radius = kExtensorScale * e.ring;
+    c.ob.radius = kExtensorScale * e.tube;
+    const Vec3 o = kExtensorScale * e.o, i = kExtensorScale * e.i;
+    const WrapResult w = c.eval(o, i);
+    ASSERT_EQ(w.status, WrapStatus::wrapped) << e.name << " " << n;
+    one_contact += w.first_surface_length == 0.0;
+    // Contacts, tangency, the geodesics against the independent integrator, no penetration,
+    // locally shortest under perturbations.
+    check_wrapped(c, o, i, w, rng, counts, n);
+    if (::testing::Test::HasFatalFailure()) return;
+    // Gradient = −(unit-tension force), warm-started as along a motion.
+    Vec3 g_o, g_i;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 d = Vec3::Unit(k) * kStep;
+      const WrapResult a = c.eval(o + d, i, &w), b = c.eval(o - d, i, &w), a2 = c.eval(o, i + d, &w),
+                       b2 = c.eval(o, i - d, &w);
+      for (const WrapResult* r : {&a, &b, &a2, &b2}) {
+        ASSERT_EQ(r->status, WrapStatus::wrapped) << e.name << " " << n;
+        ASSERT_LT((r->entry - w.entry).norm(), 1e-3) << e.name << " " << n;
+      }
+      g_o[k] = (a.length - b.length) / (2 * kStep);
+      g_i[k] = (a2.length - b2.length) / (2 * kStep);
+    }
+    EXPECT_LT((g_o + unit_or_zero(w.entry - o)).norm(), kGradientTolerance) << e.name << " " << n;
+    EXPECT_LT((g_i + unit_or_zero(w.exit - i)).norm(), kGradientTolerance) << e.name << " " << n;
+    ++n;
+  }
+  // Both kinds among them: one contact along the throat, and two.
+  EXPECT_GT(one_contact, 0);
+  EXPECT_LT(one_contact, n);
+  EXPECT_EQ(counts.minimality_checked, n);
+}
+
 TEST(WrapSmoothProperties, WarmStartAgreesWithColdStart) {
   Rng rng;
   for (bool torus : {false, true})

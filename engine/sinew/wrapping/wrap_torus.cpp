@@ -70,6 +70,9 @@ constexpr double kSecondContactDepth = 1e-9;
 // Azimuth turns (rad) of the further meridional starts, tried in order when the first fails.
 constexpr double kStartTurns[] = {0.4, -0.4, 0.8, -0.8, 1.2, -1.2};
 constexpr int kExtraStarts = 6;
+// Fractions of the azimuth between the ends by which the helical starts' entry and exit
+// planes are turned from the ends' own (wrap_torus, last starts), in order.
+constexpr double kHelicalFractions[] = {0.0, 0.05, 0.1, 0.15, 0.2, 0.3};
 
 // Two contacts. A line threaded diagonally through a thick ring (from under the tube on one
 // side to over it on the other) bears on the inner side of the tube twice, with a straight
@@ -349,16 +352,53 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
   if (!found && have_lifting) found = bridged_contacts(surface, o, i, lifting, w);
   // A minimum whose segment cuts the tube beyond it: that segment's end wrapped too, in the
   // meridional plane of the contact's far end, then both settled.
-  if (!found && have_cut) {
+  auto settle_cut = [&] {
     WrapResult other;
     Vec3 other_middle;
     const Vec3& from = cut_at_exit ? cut.exit : o;
     const Vec3& to = cut_at_exit ? i : cut.entry;
     const Vec3& near = cut_at_exit ? cut.exit : cut.entry;
     meridional_wrap(from, to, std::atan2(near.y(), near.x()), entry, length);
-    if (solve_surface_wrap(surface, from, to, entry, length, other, true, &other_middle))
-      found = cut_at_exit ? settle_contacts(surface, o, i, cut, other, cut_middle, other_middle, w)
-                          : settle_contacts(surface, o, i, other, cut, other_middle, cut_middle, w);
+    if (!solve_surface_wrap(surface, from, to, entry, length, other, true, &other_middle)) return false;
+    return cut_at_exit ? settle_contacts(surface, o, i, cut, other, cut_middle, other_middle, w)
+                       : settle_contacts(surface, o, i, other, cut, other_middle, cut_middle, w);
+  };
+  if (!found && have_cut) found = settle_cut();
+  // Last, the paths that turn about the axis as they pass through the hole of a fat torus
+  // (ends at azimuths far apart, DAS4's and MoBL-ARMS's finger extensors): the geodesic then
+  // runs along the throat of the hole as a helix, which no meridional start reaches (Newton's
+  // method from one follows the meridian and ends at the wrong azimuth). Helical starts: the
+  // entry where the circle wrap in the meridional plane a fraction f of the azimuth between
+  // the ends turned from O's leaves it, the length that helix's on the throat, ρ = R − r,
+  // unrolled: √((r·ψ)² + ((R − r)(1 − 2f)Δφ)²), ψ the angle the circle wraps between the
+  // planes turned by f from either end. Tried after every other start has failed, so the
+  // paths found before are unchanged; the stationary paths these find that lift off or whose
+  // segment cuts the tube start two contacts as above.
+  if (!found && axis_distance(o) > kCollinearTolerance * ring && axis_distance(i) > kCollinearTolerance * ring) {
+    const double at_o = std::atan2(o.y(), o.x()), at_i = std::atan2(i.y(), i.x());
+    const double turn = std::remainder(at_i - at_o, 2.0 * std::numbers::pi);
+    // The angle round the tube of p's projection on the meridional plane at azimuth `at`, and
+    // the tangent length from there to the tube's circle.
+    auto in_plane = [&](const Vec3& p, double at) {
+      const double u = p.x() * std::cos(at) + p.y() * std::sin(at) - ring, v = p.z();
+      return std::pair{std::atan2(v, u), std::sqrt(std::max(u * u + v * v - tube * tube, 0.0))};
+    };
+    for (double f : kHelicalFractions) {
+      const double at_entry = at_o + f * turn, at_exit = at_i - f * turn;
+      const auto [theta_o, lo] = in_plane(o, at_entry);
+      const auto [theta_i, li] = in_plane(i, at_exit);
+      const double entry_angle = theta_o + sense * std::atan2(lo, tube), exit_angle = theta_i - sense * std::atan2(li, tube);
+      double wrapped = sense * (exit_angle - entry_angle);
+      wrapped -= 2.0 * std::numbers::pi * std::floor(wrapped / (2.0 * std::numbers::pi));
+      entry = (ring + tube * std::cos(entry_angle)) * Vec3(std::cos(at_entry), std::sin(at_entry), 0.0) +
+              tube * std::sin(entry_angle) * Vec3::UnitZ();
+      length = std::hypot(tube * wrapped, (ring - tube) * (1.0 - 2.0 * f) * turn);
+      have_lifting = have_cut = false;
+      consider(entry, length);
+      if (!found && have_lifting) found = bridged_contacts(surface, o, i, lifting, w);
+      if (!found && have_cut) found = settle_cut();
+      if (found) break;
+    }
   }
   if (!found) return straight_wrap(o, i, WrapStatus::not_converged);
   w.status = degenerate ? WrapStatus::degenerate : WrapStatus::wrapped;
