@@ -136,6 +136,18 @@ double polyline(const Vec3& o, const std::vector<Vec3>& p, const Vec3& i) {
   return l;
 }
 
+// The angle a sampled path turns round the tube of a torus, θ = atan2(z, ρ − R): a path
+// through the hole turns less than a full turn.
+double turn_round_tube(double ring, const std::vector<Vec3>& p) {
+  double turned = 0.0;
+  for (std::size_t k = 0; k + 1 < p.size(); ++k) {
+    const double a = std::atan2(p[k].z(), std::hypot(p[k].x(), p[k].y()) - ring);
+    const double b = std::atan2(p[k + 1].z(), std::hypot(p[k + 1].x(), p[k + 1].y()) - ring);
+    turned += std::remainder(b - a, 2.0 * 3.14159265358979);
+  }
+  return std::abs(turned);
+}
+
 struct Counts {
   int wrapped = 0, gradient_checked = 0, jumps = 0, minimality_checked = 0, two_contacts = 0;
   double least_second_difference = INFINITY;  // over the checked perturbations, / ε²
@@ -209,6 +221,8 @@ void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult
   ASSERT_GE(c.segment_clearance(o, w.entry), -kPenetration) << n;
   ASSERT_GE(c.segment_clearance(w.exit, i), -kPenetration) << n;
   for (const Vec3& p : pts) ASSERT_NEAR(c.clearance(p), 0.0, kPenetration) << n;
+  // A torus path passes through the hole once: it does not wind round the tube.
+  if (c.ob.shape == ObstacleShape::torus) ASSERT_LT(turn_round_tube(c.ob.ring_radius, pts), 2.0 * 3.14159265358979) << n;
   // Locally shortest: move the contacts along the horizons of O and I (the segments stay
   // tangent, so the path stays valid) and bend the surface part sideways by a smooth bump;
   // the same discretisation of the unperturbed path is never longer.
@@ -300,9 +314,10 @@ void run_properties(bool torus, int cases) {
   // not_converged: an ellipsoid line entering on its wrong side where no stationary path on
   // the permitted side was found (0.12% measured); a torus path whose tangent segment would
   // cut another part of the tube even with two contacts, or which Newton's method does not
-  // find from the meridional starts, or which is not a minimum (5.4% measured over these
-  // random lines, most of which cross the ring's plane at random; docs/wrapping.md): bounded.
-  EXPECT_LT(not_converged, torus ? cases * 7 / 100 : cases / 200);
+  // find from the meridional and helical starts, or which is not a minimum (1.3% measured
+  // over these random lines, most of which cross the ring's plane at random; 5.1% before the
+  // helical starts; docs/wrapping.md): bounded.
+  EXPECT_LT(not_converged, torus ? cases * 2 / 100 : cases / 200);
   EXPECT_GT(counts.wrapped, cases / 10);
   EXPECT_GT(counts.minimality_checked, counts.wrapped / 3);
   EXPECT_GT(counts.gradient_checked, cases * 9 / 10);
@@ -448,6 +463,50 @@ TEST(WrapTorusProperties, FingerExtensorsTurningThroughTheHole) {
   EXPECT_GT(one_contact, 0);
   EXPECT_LT(one_contact, n);
   EXPECT_EQ(counts.minimality_checked, n);
+}
+
+// A geodesic that winds round the tube before leaving the hole is also a local minimum of
+// length (of paths wound so), a full turn of the tube longer than the line's own. Given one as
+// the warm start, as a line's previous evaluation can (a sub-path solve that moved its
+// neighbours far), the kernel must not keep it. The wound minimum is found here by Newton's
+// method from long starts; before the kernel checked the winding it returned it unchanged.
+TEST(WrapTorusProperties, WoundWarmStartIsNotKept) {
+  Rng rng;
+  int tried = 0;
+  for (const ExtensorCase& e : kExtensorCases) {
+    Case c;
+    c.ob.shape = ObstacleShape::torus;
+    c.ob.ring_radius = kExtensorScale * e.ring;
+    c.ob.radius = kExtensorScale * e.tube;
+    const Vec3 o = kExtensorScale * e.o, i = kExtensorScale * e.i;
+    const SmoothSurface s = c.surface();
+    const double ring = c.ob.ring_radius, tube = c.ob.radius;
+    WrapResult wound;
+    std::vector<Vec3> pts;
+    for (int k = 0; k < 400; ++k) {
+      const double phi = rng.uniform(-3.2, 3.2), theta = rng.uniform(-3.2, 3.2);
+      const Vec3 start((ring + tube * std::cos(theta)) * std::cos(phi), (ring + tube * std::cos(theta)) * std::sin(phi), tube * std::sin(theta));
+      WrapResult r;
+      Vec3 middle;
+      if (!solve_surface_wrap(s, o, i, start, tube * rng.uniform(6.0, 20.0), r, true, &middle)) continue;
+      r.status = WrapStatus::wrapped;
+      pts.clear();
+      sample_wrap(c.ob, r, 257, pts);
+      if (turn_round_tube(ring, pts) < 2.0 * 3.14159265358979 || c.segment_clearance(o, r.entry) < 0.0 || c.segment_clearance(r.exit, i) < 0.0) continue;
+      wound = r;
+      break;
+    }
+    if (!wound.wrapped()) continue;
+    ++tried;
+    const WrapResult w = c.eval(o, i, &wound);
+    ASSERT_EQ(w.status, WrapStatus::wrapped) << e.name;
+    pts.clear();
+    sample_wrap(c.ob, w, 257, pts);
+    EXPECT_LT(turn_round_tube(ring, pts), 2.0 * 3.14159265358979) << e.name;
+    EXPECT_LT(w.length, wound.length - tube) << e.name;  // at least a tube's radius shorter
+  }
+  EXPECT_GE(tried, 3);
+  std::printf("%d wound warm starts given\n", tried);
 }
 
 TEST(WrapSmoothProperties, WarmStartAgreesWithColdStart) {

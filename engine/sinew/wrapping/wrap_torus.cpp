@@ -222,6 +222,44 @@ bool bridged_contacts(const SmoothSurface& surface, const Vec3& o, const Vec3& i
   return settle_contacts(surface, o, i, a, b, middle_a, middle_b, out);
 }
 
+// The angle (rad) a wrapped result turns round the tube, θ = atan2(z, ρ − R) followed along
+// its geodesics (and across the hole between two contacts) at kBridgeNodes nodes each. A path
+// through the hole turns less than a full turn; a geodesic that winds round the tube again
+// is a stationary path of another kind (longer by a turn of the tube), not this line's.
+double tube_turn(const SmoothSurface& surface, const WrapResult& w) {
+  auto theta = [&](const Vec3& p) { return std::atan2(p.z(), axis_distance(p) - surface.ring); };
+  double turned = 0.0, last = theta(w.entry);
+  auto follow = [&](const Vec3& start, const Vec3& direction, double length) {
+    const double h = length / kBridgeNodes;
+    const int per = geodesic_steps(surface, h);
+    GeodesicState g{start, direction};
+    for (int k = 0; k < kBridgeNodes; ++k) {
+      g = shoot_geodesic(surface, g.point, g.tangent, h, per);
+      const double next = theta(g.point);
+      turned += std::remainder(next - last, 2.0 * std::numbers::pi);
+      last = next;
+    }
+  };
+  if (w.first_surface_length > 0.0) {
+    follow(w.entry, w.tangent, w.first_surface_length);
+    const double next = theta(w.second_entry);
+    turned += std::remainder(next - last, 2.0 * std::numbers::pi);
+    last = next;
+    follow(w.second_entry, w.second_tangent, w.second_surface_length);
+  } else {
+    follow(w.entry, w.tangent, w.surface_length);
+  }
+  return std::abs(turned);
+}
+
+// Whether a wrapped result winds round the tube (tube_turn a full turn or more). The winding
+// is followed (32 further integration nodes) only for results whose turning ∫ κₙ ds is 2π or
+// more, which a full turn round the tube's circle takes; the wound minima of the property
+// tests (WrapTorusProperties.WoundWarmStartIsNotKept) and of the census all turn that much.
+bool winds_round_tube(const SmoothSurface& surface, const WrapResult& w) {
+  return w.arc_angle >= 2.0 * std::numbers::pi && tube_turn(surface, w) >= 2.0 * std::numbers::pi;
+}
+
 }  // namespace
 
 WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, const Vec3& side, const WrapResult* warm) {
@@ -299,7 +337,7 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
       }
       return;
     }
-    if (axis_distance(middle) >= ring) return;
+    if (axis_distance(middle) >= ring || winds_round_tube(surface, r)) return;
     const bool entry_cuts = segment_enters_torus(o, r.entry, ring, tube, depth);
     const bool exit_cuts = !entry_cuts && segment_enters_torus(r.exit, i, ring, tube, depth);
     if (entry_cuts || exit_cuts) {
@@ -373,7 +411,8 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
   // unrolled: √((r·ψ)² + ((R − r)(1 − 2f)Δφ)²), ψ the angle the circle wraps between the
   // planes turned by f from either end. Tried after every other start has failed, so the
   // paths found before are unchanged; the stationary paths these find that lift off or whose
-  // segment cuts the tube start two contacts as above.
+  // segment cuts the tube start two contacts as above. A path found so that winds round the
+  // tube (tube_turn) is dropped and the next start tried.
   if (!found && axis_distance(o) > kCollinearTolerance * ring && axis_distance(i) > kCollinearTolerance * ring) {
     const double at_o = std::atan2(o.y(), o.x()), at_i = std::atan2(i.y(), i.x());
     const double turn = std::remainder(at_i - at_o, 2.0 * std::numbers::pi);
@@ -397,6 +436,7 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
       consider(entry, length);
       if (!found && have_lifting) found = bridged_contacts(surface, o, i, lifting, w);
       if (!found && have_cut) found = settle_cut();
+      if (found && winds_round_tube(surface, w)) found = false;
       if (found) break;
     }
   }
