@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "background_run.hpp"
+#include "chart_rows.hpp"
 #include "layout.hpp"
 #include "playback.hpp"
 #include "renderer.hpp"
@@ -75,6 +76,11 @@ struct App {
   int motion_serial = 0, run_serial = -1;
 
   Viewport viewport() const { return scene_viewport(width, height, show_panels, playback.loaded()); }
+  // A preset view of the whole model as it stands now.
+  void preset(PresetView v) {
+    camera.set_preset(v);
+    camera = framed(camera, framing_points(scene, &bones), viewport());
+  }
   void note(const std::string& message, bool error) {
     panels.motion_message = message;
     panels.motion_error = error;
@@ -225,7 +231,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     if (key == GLFW_KEY_Y) app.editor.redo();
     return;
   }
-  if (down && key >= GLFW_KEY_1 && key <= GLFW_KEY_4) app.camera.set_preset(PresetView(key - GLFW_KEY_1));
+  if (down && key >= GLFW_KEY_1 && key <= GLFW_KEY_4) app.preset(PresetView(key - GLFW_KEY_1));
   if (down && key == GLFW_KEY_HOME) app.camera = app.home;
   if (down && key == GLFW_KEY_SPACE) app.playback.toggle();
   if (down && (key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT))
@@ -256,23 +262,6 @@ void on_drop(GLFWwindow* w, int count, const char** paths) {
 void on_scroll(GLFWwindow* w, double, double dy) {
   if (ImGui::GetIO().WantCaptureMouse) return;
   app_of(w)->handle({InputEvent::Type::wheel, "", Button::left, 0, dy});
-}
-
-// A view of the whole model from the front and a little to the right and above.
-Camera home_camera(const Scene& scene, const Viewport& vp) {
-  Camera c;
-  c.target = scene.bounds.center();
-  // Upright, from the front and a little to the right (the arm's side) and above: far enough
-  // that the model's height and breadth fit the view, plus half its depth.
-  const Eigen::Vector3d size = scene.bounds.sizes();
-  const double aspect = double(vp.width) / std::max(vp.height, 1);
-  const double tan_y = std::tan(c.fov_y / 2), tan_x = tan_y * aspect;
-  const double breadth = std::hypot(size.x(), size.z());
-  constexpr double kMargin = 1.3;  // perspective: the near parts of the model look bigger
-  c.distance = kMargin * std::max(size.y() / 2 / tan_y, breadth / 2 / tan_x) + size.z() / 2;
-  c.yaw = 0.45;
-  c.pitch = 0.15;
-  return c;
 }
 
 // A measured frame's change, as a person's drag makes one: GH.z (else the first coordinate a
@@ -393,21 +382,21 @@ int run_app(const AppOptions& o) {
   app.renderer = std::make_unique<Renderer>();
   if (o.chart == "max_torque") app.panels.chart = ChartKind::max_torques;
   else if (o.chart == "activations") app.panels.chart = ChartKind::activations;
-  {  // the asked joint, else the first a person can pose (a model may have no "GH")
-    const Model& m = app.editor.document().model;
-    app.panels.chart_joint = m.joint_index(o.chart_joint);
-    for (int j = 0; j < int(m.joints.size()) && app.panels.chart_joint < 0; ++j)
-      if (m.joints[j].coordinate_count > 0 && m.coordinates[m.joints[j].first_coordinate].driver == CoordinateDriver::user)
-        app.panels.chart_joint = j;
-    app.panels.chart_joint = std::max(app.panels.chart_joint, 0);
-  }
+  // The asked joint and coordinate; a model without them (no "GH") gets its shoulder's, chosen
+  // by the moment arms once the first frame has evaluated them.
+  app.panels.chart_joint = app.editor.document().model.joint_index(o.chart_joint);
+  bool choose_chart_joint = app.panels.chart_joint < 0;
+  app.panels.chart_joint = std::max(app.panels.chart_joint, 0);
+  bool choose_colour_coordinate = false;
   {
     const Model& m = app.editor.document().model;
     app.bones = load_bone_meshes(m, SINEW_STUDIO_ASSETS);
     app.renderer->set_bone_meshes(app.bones);
     app.panels.colouring = o.colouring == "moment_arm" ? LineColouring::moment_arm
                            : o.colouring == "max_torque" ? LineColouring::max_torque : LineColouring::activation;
-    app.panels.colour_coordinate = std::max(m.coordinate_index(o.colour_coordinate), 0);
+    app.panels.colour_coordinate = m.coordinate_index(o.colour_coordinate);
+    choose_colour_coordinate = app.panels.colour_coordinate < 0;
+    app.panels.colour_coordinate = std::max(app.panels.colour_coordinate, 0);
     if (!o.select_line.empty()) {
       app.panels.selected_line = m.line_index(o.select_line);
       if (app.panels.selected_line < 0) throw std::runtime_error("--select: no action line '" + o.select_line + "'");
@@ -479,6 +468,14 @@ int run_app(const AppOptions& o) {
     if (app.editor.evaluate()) engine_times.push_back(app.editor.document().engine_seconds);
     if (app.editor.collect_ranges()) ranges_times.push_back(app.editor.document().ranges_seconds);
     const Document& doc = app.editor.document();
+    if (choose_chart_joint && doc.data.moment_arms.size() > 0) {
+      app.panels.chart_joint = default_chart_joint(doc.model, doc.data);
+      choose_chart_joint = false;
+    }
+    if (choose_colour_coordinate && doc.data.moment_arms.size() > 0) {
+      app.panels.colour_coordinate = std::max(default_chart_coordinate(doc.model, doc.data, app.panels.chart_joint), 0);
+      choose_colour_coordinate = false;
+    }
     // The posture is the motion's frame until the user changes something: until then the
     // solve is that frame's, and the view may show the result's activations there instead.
     const bool posed = app.playback.loaded() && app.posed_valid && doc.version == app.posed_version;
@@ -503,11 +500,11 @@ int run_app(const AppOptions& o) {
       app.scene_view_version = doc.view_version;
     }
     if (frame == 0) {
-      app.home = home_camera(app.scene, app.viewport());
+      app.home = home_camera(framing_points(app.scene, &app.bones), app.viewport());
       app.camera = scenario_camera.distance > 0 ? scenario_camera : app.home;
     }
     if (app.panels.reset_view) app.camera = app.home, app.panels.reset_view = false;
-    if (app.panels.preset >= 0) app.camera.set_preset(PresetView(app.panels.preset)), app.panels.preset = -1;
+    if (app.panels.preset >= 0) app.preset(PresetView(app.panels.preset)), app.panels.preset = -1;
 
     if (dt > 0) app.panels.fps = frame < 2 ? 1 / dt : (1 - kSmoothing) * app.panels.fps + kSmoothing / dt;
     app.panels.engine_seconds_smoothed =

@@ -83,6 +83,34 @@ void Camera::pan(double dx, double dy, const Viewport& vp) {
   target += (-dx * right + dy * up) * m_per_px;
 }
 
+Camera framed(const Camera& orientation, const std::vector<Eigen::Vector3d>& points, const Viewport& vp, double fill) {
+  Camera c = orientation;
+  if (points.empty()) return c;
+  const Eigen::Matrix4d v = c.view();
+  const Eigen::Vector3d s = v.block<1, 3>(0, 0).transpose(), u = v.block<1, 3>(1, 0).transpose(),
+                        f = -v.block<1, 3>(2, 0).transpose();  // right, up, forward
+  const double ty = fill * std::tan(c.fov_y / 2), tx = ty * double(vp.width) / std::max(vp.height, 1);
+  // A point p is inside the right plane when tx (f.(p - e)) - s.(p - e) >= 0, i.e. n.e <= n.p
+  // with n = tx f - s; the tight eye meets the smallest n.p of each plane.
+  double h[4] = {INFINITY, INFINITY, INFINITY, INFINITY};  // right, left, top, bottom
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) {
+    const double ps = s.dot(p), pu = u.dot(p), pf = f.dot(p);
+    h[0] = std::min(h[0], tx * pf - ps);
+    h[1] = std::min(h[1], tx * pf + ps);
+    h[2] = std::min(h[2], ty * pf - pu);
+    h[3] = std::min(h[3], ty * pf + pu);
+    centre += p;
+  }
+  centre /= double(points.size());
+  const double es = (h[1] - h[0]) / 2, eu = (h[3] - h[2]) / 2;
+  const double ef = std::min((h[0] + h[1]) / (2 * tx), (h[2] + h[3]) / (2 * ty));  // the farther back
+  const Eigen::Vector3d eye = es * s + eu * u + ef * f;
+  c.distance = std::max(f.dot(centre) - ef, 1e-3);
+  c.target = eye + c.distance * f;
+  return c;
+}
+
 void Camera::set_preset(PresetView v) {
   switch (v) {
     case PresetView::front: yaw = 0; pitch = 0; break;

@@ -2,6 +2,8 @@
 // An orbiting camera about a target point, and the projection math shared by the renderer,
 // picking and the tests (no OpenGL here). World = the thorax frame: x lateral (right),
 // y up, z posterior. yaw = 0 looks at the front of the body (camera on the -z side).
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace sinew::studio {
@@ -36,6 +38,24 @@ struct Camera {
   void pan(double dx, double dy, const Viewport& vp);
   void set_preset(PresetView v);
 };
+
+// The camera looking as `orientation` does (its yaw, pitch, field of view), placed so that every
+// point fits the viewport with `fill` of its width or height to spare on the tighter axis and
+// is centred: each of the frustum's four side planes is moved in to touch its outermost point,
+// and the eye sits where the left-right pair and the top-bottom pair both hold. It orbits about
+// the points' middle depth. Unchanged without points.
+Camera framed(const Camera& orientation, const std::vector<Eigen::Vector3d>& points, const Viewport& vp,
+              double fill = 0.9);
+
+// The start view: the whole model upright, from the front and a little to the right (the
+// arm's side) and above, framed.
+inline constexpr double kHomeYaw = 0.45, kHomePitch = 0.15;  // rad
+inline Camera home_camera(const std::vector<Eigen::Vector3d>& points, const Viewport& vp) {
+  Camera c;
+  c.yaw = kHomeYaw;
+  c.pitch = kHomePitch;
+  return framed(c, points, vp);
+}
 
 // Near and far planes as a fraction / multiple of the distance to the target.
 inline constexpr double kNearFraction = 0.02;

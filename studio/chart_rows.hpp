@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sinew/model/data.hpp"
 #include "sinew/model/model.hpp"
 
 namespace sinew::studio {
@@ -17,5 +18,20 @@ struct ChartRow {
 };
 
 std::vector<ChartRow> chart_rows(const Model& model);
+
+// A line crosses a coordinate where its moment arm about it is larger than this (m).
+inline constexpr double kCrossingMomentArm = 1e-4;
+// Whether some line has a moment arm about one of `joint`'s coordinates, at `data`'s posture
+// (its moment arms computed).
+bool joint_crossed(const Model& model, const Data& data, int joint);
+// The joint the per-joint charts open on when none is asked for: the shoulder's, that is the
+// most proximal joint a person poses and some line crosses between the scapula and the
+// humerus (a model may split the shoulder into several, as MoBL-ARMS does); else the first
+// joint a person poses that some line crosses; else the first a person poses; else 0. A
+// model's ground-to-thorax joint, which no muscle crosses, is never the first choice.
+int default_chart_joint(const Model& model, const Data& data);
+// The first of `joint`'s coordinates that some line crosses (else its first; -1 without any):
+// what the tubes' moment arm and max torque colourings are about when none is asked for.
+int default_chart_coordinate(const Model& model, const Data& data, int joint);
 
 }  // namespace sinew::studio

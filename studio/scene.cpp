@@ -257,4 +257,34 @@ Scene build_scene(const Document& doc, const SceneOptions& options) {
   return s;
 }
 
+std::vector<Eigen::Vector3d> framing_points(const Scene& s, const BoneMeshSet* bones) {
+  std::vector<Eigen::Vector3d> out;
+  for (const MeshInstance& b : s.bones) {
+    if (!bones || b.mesh < 0 || b.mesh >= int(bones->meshes.size())) continue;
+    const Eigen::Affine3f w(b.world_T_mesh);
+    for (const Eigen::Vector3f& p : bones->meshes[b.mesh].positions) out.push_back((w * p).cast<double>());
+  }
+  // The unit sphere's poles and diagonals; the unit cylinder's rims at both ends.
+  static const std::vector<Eigen::Vector3f> sphere_points = [] {
+    std::vector<Eigen::Vector3f> v;
+    for (int k = 0; k < 3; ++k) v.push_back(Eigen::Vector3f::Unit(k)), v.push_back(-Eigen::Vector3f::Unit(k));
+    for (int k = 0; k < 8; ++k) v.push_back(Eigen::Vector3f(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1).normalized());
+    return v;
+  }();
+  static const std::vector<Eigen::Vector3f> cylinder_points = [] {
+    std::vector<Eigen::Vector3f> v;
+    for (int z = 0; z < 2; ++z)
+      for (int k = 0; k < 8; ++k) v.emplace_back(std::cos(k * 0.7853982f), std::sin(k * 0.7853982f), float(z));
+    return v;
+  }();
+  for (const Solid& solid : s.solids) {
+    const Eigen::Affine3f w(solid.world_T_shape);
+    for (const Eigen::Vector3f& p : solid.shape == Shape::sphere ? sphere_points : cylinder_points)
+      out.push_back((w * p).cast<double>());
+  }
+  for (std::size_t k = 0; k + 2 < s.tubes.vertices.size(); k += kTubeVertexFloats)
+    out.emplace_back(s.tubes.vertices[k], s.tubes.vertices[k + 1], s.tubes.vertices[k + 2]);
+  return out;
+}
+
 }  // namespace sinew::studio

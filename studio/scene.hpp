@@ -91,6 +91,10 @@ Eigen::Vector4f signed_colour(double v);
 
 Scene build_scene(const Document& doc, const SceneOptions& options = {});
 
+// What a view of the whole model frames (m, world): the bones' vertices (of `bones`, the set the
+// scene was built with), points on every shaded shape's surface, and the tubes' vertices.
+std::vector<Eigen::Vector3d> framing_points(const Scene& scene, const BoneMeshSet* bones);
+
 // The points a line is drawn through, origin to insertion, along its wrapped path.
 void line_path(const Model& model, const Data& data, int line, std::vector<Vec3>& out);
 

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "chart_rows.hpp"
 #include "layout.hpp"
 #include "ui_charts.hpp"
 
@@ -358,10 +359,21 @@ void draw_charts(const Editor& editor, PanelState& st, int window_width, int win
       if (ImGui::BeginTabItem(names[k], nullptr, flags)) {
         if (!st.select_chart) st.chart = ChartKind(k);
         if (k < 2) {  // per joint
+          // The joints a person poses, wrapped to the window's width; those no line crosses
+          // (a ground-to-thorax joint) are left out, as their charts would be empty.
+          bool first = true;
+          const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
           for (int j = 0; j < int(m.joints.size()); ++j) {
             const Joint& jt = m.joints[j];
             if (jt.coordinate_count == 0 || m.coordinates[jt.first_coordinate].driver != CoordinateDriver::user) continue;
-            if (j != 0) ImGui::SameLine();
+            if (doc.data.moment_arms.size() > 0 && !joint_crossed(m, doc.data, j) && st.chart_joint != j) continue;
+            const ImGuiStyle& style = ImGui::GetStyle();
+            const float width = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(jt.name.c_str()).x;
+            if (!first) {
+              ImGui::SameLine();
+              if (ImGui::GetCursorScreenPos().x + width > right) ImGui::NewLine();
+            }
+            first = false;
             if (ImGui::RadioButton(jt.name.c_str(), st.chart_joint == j)) st.chart_joint = j;
           }
           ImGui::TextDisabled(k == 0 ? "moment arm, cm (x red, y green, z blue)" : "max torque, N·m (x red, y green, z blue)");
