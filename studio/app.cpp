@@ -266,7 +266,10 @@ void on_scroll(GLFWwindow* w, double, double dy) {
 
 // A measured frame's change, as a person's drag makes one: GH.z (else the first coordinate a
 // person poses) or the load (the hand load's vertical force, else the first constrained axis's
-// torque) stepped back and forth; or nothing changed but the version (touch).
+// torque) stepped back and forth; or nothing changed but the version (touch); or only the
+// camera (view, in the main loop).
+// A measured frame's change of view: an orbit of this many pixels of drag (0.5 degree).
+constexpr double kMeasureOrbitPixels = 0.5 * kRadPerDeg / kRotatePerPixel;
 void measure_change(Editor& editor, const std::string& change, int frame) {
   constexpr double kPostureStep = 0.2 * kRadPerDeg;
   constexpr double kTorqueStep = 0.1;     // N·m
@@ -456,7 +459,10 @@ int run_app(const AppOptions& o) {
     if (app.timeline.run_requested) app.start_run(), app.timeline.run_requested = false;
     // Measuring: every frame is a changed frame, as while dragging (evaluate + new scene);
     // while playing, the frames of the motion change it.
-    if (o.measure_frames > 0 && !app.playback.playing()) measure_change(app.editor, o.measure_change, frame);
+    if (o.measure_frames > 0 && !app.playback.playing()) {
+      if (o.measure_change == "view") app.camera.rotate(kMeasureOrbitPixels, 0);  // the document as it is
+      else measure_change(app.editor, o.measure_change, frame);
+    }
     // The feasible ranges are computed while a panel shows them.
     app.editor.want_ranges(app.show_panels && app.panels.ranges_shown);
     if (app.playback.loaded() && app.playback.frame() != app.posed_frame) {
@@ -577,6 +583,8 @@ int run_app(const AppOptions& o) {
     if (!ranges_times.empty())
       std::printf("feasible ranges on the worker: %zu sets, median %.1f us each\n", ranges_times.size(),
                   ranges_times[ranges_times.size() / 2] * 1e6);
+    std::printf("uploads of changed tubes and floor: %d in %d frames, %.1f MB\n", app.renderer->uploads(), frame,
+                app.renderer->uploaded_bytes() / 1e6);
     std::printf("median ms per frame: scene build %.2f, 3D draw %.2f, panels %.2f, swap %.2f\n", median_ms(scene_times),
                 median_ms(draw_times), median_ms(panel_times), median_ms(swap_times));
     if (app.run.frames() > 0)

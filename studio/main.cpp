@@ -42,8 +42,9 @@ int main(int argc, char** argv) {
                  "Run this many frames, each re-evaluating the model, print fps and engine time, exit");
   cli.add_option("--measure-change", o.measure_change,
                  "What each measured frame changes: posture (a drag of GH.z by 0.2 deg), load (a torque or the "
-                 "hand load by a step), touch (nothing: the engine runs on an unchanged document)")
-      ->check(CLI::IsMember({"posture", "load", "touch"}));
+                 "hand load by a step), touch (nothing: the engine runs on an unchanged document), view (an orbit of the "
+                 "camera by 0.5 deg; the document unchanged)")
+      ->check(CLI::IsMember({"posture", "load", "touch", "view"}));
   cli.add_flag("--empty-scene", o.empty_scene,
                "Draw nothing in the 3D view (it is only cleared; the model is still evaluated): with "
                "--measure-frames, the frame rate's limit on this renderer");

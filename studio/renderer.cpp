@@ -109,31 +109,44 @@ Renderer::Renderer() {
   thin_sphere_ = make_sphere(kThinSegments, kThinRings);
   thin_cylinder_ = make_cylinder(kThinSegments);
 
-  // The tubes: position, normal, colour per vertex; contents streamed every frame.
-  glGenVertexArrays(1, &tubes_.vao);
-  glBindVertexArray(tubes_.vao);
-  glGenBuffers(1, &tubes_.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, tubes_.vbo);
-  glGenBuffers(1, &tubes_.ebo);
-  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, tubes_.ebo);
-  const GLsizei stride = kTubeVertexFloats * sizeof(float);
+  // The tubes and the joint loads: position, normal, colour per vertex; the floor grid's lines:
+  // position, normal. Their contents are uploaded when the scene changes.
+  tubes_ = make_stream(kTubeVertexFloats);
+  loads_ = make_stream(kTubeVertexFloats);
+  floor_ = make_stream(6);
+}
+
+Renderer::Stream Renderer::make_stream(int floats_per_vertex) {
+  Stream s;
+  glGenVertexArrays(1, &s.mesh.vao);
+  glBindVertexArray(s.mesh.vao);
+  glGenBuffers(1, &s.mesh.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, s.mesh.vbo);
+  glGenBuffers(1, &s.mesh.ebo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.mesh.ebo);
+  const GLsizei stride = floats_per_vertex * sizeof(float);
   glEnableVertexAttribArray(0);
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  if (floats_per_vertex >= 10) {
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
+  }
   glBindVertexArray(0);
+  return s;
+}
 
-  // The floor grid: lines, streamed when drawn (a few dozen vertices).
-  glGenVertexArrays(1, &floor_.vao);
-  glBindVertexArray(floor_.vao);
-  glGenBuffers(1, &floor_.vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, floor_.vbo);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+// A fresh store each time (the driver may still be drawing from the old one: no wait).
+void Renderer::upload(Stream& s, const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices) {
+  glBindVertexArray(s.mesh.vao);
+  glBindBuffer(GL_ARRAY_BUFFER, s.mesh.vbo);
+  if (!vertices.empty())
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
+  if (!indices.empty())
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)), indices.data(), GL_STREAM_DRAW);
+  s.mesh.index_count = int(indices.size());
+  uploaded_bytes_ += double(vertices.size() * sizeof(float) + indices.size() * sizeof(std::uint32_t));
   glBindVertexArray(0);
 }
 
@@ -202,7 +215,7 @@ Renderer::Mesh Renderer::make_cylinder(int segments) {
   return make_mesh(v, idx);
 }
 Renderer::~Renderer() {
-  for (Mesh* m : {&sphere_, &cylinder_, &thin_sphere_, &thin_cylinder_, &tubes_, &floor_}) free_mesh(*m);
+  for (Mesh* m : {&sphere_, &cylinder_, &thin_sphere_, &thin_cylinder_, &tubes_.mesh, &loads_.mesh, &floor_.mesh}) free_mesh(*m);
   for (Mesh& m : bones_) free_mesh(m);
   glDeleteProgram(program_);
 }
@@ -244,52 +257,64 @@ void Renderer::draw_solid(const Solid& s, const Eigen::Matrix4f& vp) {
   ++draw_calls_;
 }
 
-void Renderer::draw_tubes(const TubeBatch& t) {
-  if (t.indices.empty()) return;
-  glBindVertexArray(tubes_.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, tubes_.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(t.vertices.size() * sizeof(float)), t.vertices.data(), GL_STREAM_DRAW);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(t.indices.size() * sizeof(std::uint32_t)), t.indices.data(), GL_STREAM_DRAW);
+void Renderer::draw_tubes(const Stream& s) {
+  if (s.mesh.index_count == 0) return;
+  glBindVertexArray(s.mesh.vao);
   glUniform1i(u_vertex_colour_, 1);
-  glDrawElements(GL_TRIANGLES, GLsizei(t.indices.size()), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, s.mesh.index_count, GL_UNSIGNED_INT, nullptr);
   glUniform1i(u_vertex_colour_, 0);
   ++draw_calls_;
 }
 
 // A 10 cm grid on a floor a little below the model, so up and the size of things read.
-void Renderer::draw_floor(const Scene& scene) {
+void Renderer::upload_floor(const Scene& scene) {
   constexpr float kSpacing = 0.1f, kHalfWidth = 1.0f, kDrop = 0.05f;  // m
-  if (scene.bounds.isEmpty()) return;
-  const Eigen::Vector3f c = scene.bounds.center().cast<float>();
-  const float y = float(scene.bounds.min().y()) - kDrop;
-  const float x0 = std::round(c.x() / kSpacing) * kSpacing, z0 = std::round(c.z() / kSpacing) * kSpacing;
   std::vector<float> v;
-  const int n = int(std::lround(kHalfWidth / kSpacing));
-  for (int k = -n; k <= n; ++k) {
-    const float o = k * kSpacing;
-    push(v, x0 + o, y, z0 - kHalfWidth, 0, 1, 0);
-    push(v, x0 + o, y, z0 + kHalfWidth, 0, 1, 0);
-    push(v, x0 - kHalfWidth, y, z0 + o, 0, 1, 0);
-    push(v, x0 + kHalfWidth, y, z0 + o, 0, 1, 0);
+  if (!scene.bounds.isEmpty()) {
+    const Eigen::Vector3f c = scene.bounds.center().cast<float>();
+    const float y = float(scene.bounds.min().y()) - kDrop;
+    const float x0 = std::round(c.x() / kSpacing) * kSpacing, z0 = std::round(c.z() / kSpacing) * kSpacing;
+    const int n = int(std::lround(kHalfWidth / kSpacing));
+    for (int k = -n; k <= n; ++k) {
+      const float o = k * kSpacing;
+      push(v, x0 + o, y, z0 - kHalfWidth, 0, 1, 0);
+      push(v, x0 + o, y, z0 + kHalfWidth, 0, 1, 0);
+      push(v, x0 - kHalfWidth, y, z0 + o, 0, 1, 0);
+      push(v, x0 + kHalfWidth, y, z0 + o, 0, 1, 0);
+    }
   }
-  glBindVertexArray(floor_.vao);
-  glBindBuffer(GL_ARRAY_BUFFER, floor_.vbo);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(float)), v.data(), GL_STREAM_DRAW);
+  upload(floor_, v, {});
+  floor_.mesh.index_count = int(v.size() / 6);  // drawn as lines, without indices
+}
+
+void Renderer::draw_floor() {
+  if (floor_.mesh.index_count == 0) return;
+  glBindVertexArray(floor_.mesh.vao);
   const Eigen::Vector4f grid(0.34f, 0.36f, 0.42f, 1.0f);
   glUniform4fv(u_colour_, 1, grid.data());
   glUniform1i(u_unlit_, 1);
-  glDrawArrays(GL_LINES, 0, GLsizei(v.size() / 6));
+  glDrawArrays(GL_LINES, 0, floor_.mesh.index_count);
   glUniform1i(u_unlit_, 0);
   ++draw_calls_;
 }
 
 void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp, int fb_w, int fb_h) {
   draw_calls_ = 0;
-  glViewport(0, 0, fb_w, fb_h);
-  glDisable(GL_SCISSOR_TEST);
+  if (scene.serial != uploaded_serial_) {
+    upload(tubes_, scene.tubes.vertices, scene.tubes.indices);
+    upload(loads_, scene.loads.vertices, scene.loads.indices);
+    upload_floor(scene);
+    uploaded_serial_ = scene.serial;
+    ++uploads_;
+  }
+  // Only the view is cleared: the panels' rectangles are filled by fill(), and a clear of the
+  // whole window costs the software rasteriser as much again as the view's.
+  glViewport(vp.x, fb_h - vp.y - vp.height, vp.width, vp.height);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vp.x, fb_h - vp.y - vp.height, vp.width, vp.height);
   glClearColor(kBackgroundColour.x(), kBackgroundColour.y(), kBackgroundColour.z(), 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glViewport(vp.x, fb_h - vp.y - vp.height, vp.width, vp.height);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
@@ -309,7 +334,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
   glUniform1i(u_unlit_, 0);
 
   set_model(Eigen::Matrix4f::Identity(), vpm);
-  draw_floor(scene);
+  draw_floor();
   // Bone meshes are closed and wound counter-clockwise from outside (the converter sees to it).
   for (const MeshInstance& b : scene.bones) {
     if (b.mesh < 0 || b.mesh >= int(bones_.size())) continue;
@@ -325,7 +350,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
     else draw_solid(s, vpm);
   }
   set_model(Eigen::Matrix4f::Identity(), vpm);
-  draw_tubes(scene.tubes);
+  draw_tubes(tubes_);
   if (!scene.wire_solids.empty()) {
     glDisable(GL_CULL_FACE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
@@ -347,11 +372,11 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
   glDisable(GL_BLEND);
   // The joint loads over everything: the glenoid's arrow and cone sit inside the humeral head,
   // the thorax's pushes start inside the thorax.
-  if (!scene.loads.indices.empty()) {
+  if (loads_.mesh.index_count > 0) {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_CULL_FACE);  // without depth, only the faces towards the eye
     set_model(Eigen::Matrix4f::Identity(), vpm);
-    draw_tubes(scene.loads);
+    draw_tubes(loads_);
     glEnable(GL_DEPTH_TEST);
   }
   glDisable(GL_CULL_FACE);

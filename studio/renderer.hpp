@@ -19,8 +19,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Clears the whole framebuffer and draws the scene into `vp` (window pixels, top-left
-  // origin; the framebuffer is assumed to have the window's size).
+  // Clears `vp` (window pixels, top-left origin; the framebuffer is assumed to have the
+  // window's size) and draws the scene into it. The rest of the window is the caller's to fill.
   void draw(const Scene& scene, const Camera& camera, const Viewport& vp, int fb_width, int fb_height);
   // Uploads the bone meshes a scene's MeshInstances refer to (replacing any before).
   void set_bone_meshes(const BoneMeshSet& bones);
@@ -28,6 +28,9 @@ class Renderer {
   // Fills window rectangles (top-left origin) with an opaque colour by a scissored clear.
   void fill(const Viewport* rects, int count, const Eigen::Vector4f& colour, int fb_height);
   int draw_calls() const { return draw_calls_; }
+  // Scenes uploaded (their tubes, joint loads and floor) and the bytes sent, since construction.
+  int uploads() const { return uploads_; }
+  double uploaded_bytes() const { return uploaded_bytes_; }
   // The world point under a window pixel, from the depth buffer; nullopt over the background.
   std::optional<Eigen::Vector3d> pick(double x, double y, const Camera& camera, const Viewport& vp,
                                       int fb_height) const;
@@ -42,8 +45,15 @@ class Renderer {
   Mesh make_mesh(const std::vector<float>& vertices, const std::vector<unsigned>& indices);
   void free_mesh(Mesh& m);
   void set_model(const Eigen::Matrix4f& world_T_shape, const Eigen::Matrix4f& view_projection);
-  void draw_tubes(const TubeBatch& tubes);
-  void draw_floor(const Scene& scene);
+  // A batch of tubes in its own buffers, uploaded when the scene is a new one.
+  struct Stream {
+    Mesh mesh;
+  };
+  Stream make_stream(int floats_per_vertex);
+  void upload(Stream& s, const std::vector<float>& vertices, const std::vector<std::uint32_t>& indices);
+  void draw_tubes(const Stream& s);
+  void upload_floor(const Scene& scene);
+  void draw_floor();
   Mesh make_sphere(int segments, int rings);
   Mesh make_cylinder(int segments);
   void draw_solid(const Solid& s, const Eigen::Matrix4f& view_projection);
@@ -52,7 +62,10 @@ class Renderer {
   int u_mvp_ = -1, u_model_ = -1, u_normal_ = -1, u_colour_ = -1, u_eye_ = -1, u_key_ = -1, u_fill_ = -1;
   int u_vertex_colour_ = -1, u_unlit_ = -1;
   std::vector<Mesh> bones_;
-  Mesh tubes_, floor_;                  // rewritten every frame they change
+  Stream tubes_, loads_, floor_;        // rewritten when the scene changes
+  std::uint64_t uploaded_serial_ = 0;   // the Scene::serial they hold
+  int uploads_ = 0;
+  double uploaded_bytes_ = 0;
   int draw_calls_ = 0;
   Mesh sphere_, cylinder_;              // bones, heads, obstacles
   Mesh thin_sphere_, thin_cylinder_;    // action lines and frame axes: a few pixels across

@@ -1,6 +1,7 @@
 #include "scene.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "joint_loads.hpp"
@@ -234,7 +235,9 @@ const char* line_colouring_name(LineColouring c) {
 }
 
 Scene build_scene(const Document& doc, const SceneOptions& options) {
+  static std::atomic<std::uint64_t> builds{0};
   Scene s;
+  s.serial = ++builds;
   add_bones(doc, options.bones, s);
   const std::size_t n_bone_solids = s.solids.size();
   if (doc.settings.show_frames) add_frames(doc, s);

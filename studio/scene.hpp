@@ -1,6 +1,7 @@
 #pragma once
 // The scene: plain drawable values made from the document, rebuilt when the document's
 // version or the view options change. The renderer draws it; nothing here knows OpenGL.
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -61,6 +62,9 @@ struct SceneOptions {
 };
 
 struct Scene {
+  // Which build this is: each build_scene gives a new one (0: none), so the renderer uploads
+  // the tubes and the floor only when the scene changed, not every frame it is drawn.
+  std::uint64_t serial = 0;
   std::vector<Solid> solids;           // opaque or translucent shaded shapes
   std::vector<Solid> wire_solids;      // obstacles, drawn as wireframes
   std::vector<MeshInstance> bones;
