@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <initializer_list>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -35,8 +36,10 @@ namespace {
 
 // Frames drawn before a screenshot, so ImGui has laid its windows out.
 constexpr int kSettleFrames = 3;
-// Weight of the newest frame in the smoothed timings shown on screen.
+// Weight of the newest frame in the smoothed timings shown on screen, and how often (s) the
+// numbers shown are updated.
 constexpr double kSmoothing = 0.1;
+constexpr double kTimingsShownEvery = 0.5;
 // A press and release closer than this (px) is a click, not a drag.
 constexpr double kClickSlop = 4;
 // Tubes thinner than this many pixels on screen are picked as if this thick.
@@ -183,6 +186,112 @@ struct App {
       return renderer->pick(x, y, camera, vp, height);
     });
   }
+};
+
+// The panels without drawing them again while they stay the same: Mesa's software renderer
+// spends several ms a frame on the panels' text, which does not change while the view is
+// orbited or the mouse rests. A frame whose panels' ImGui draw lists equal the last frame's
+// copies them from the renderer's offscreen copy (brought up to date first); a frame where one
+// changed (a drag) draws them into the window as before. A list belongs to a panel when what it
+// draws lies inside the panel's rectangle; the rest (the 3D view's legend, key and tooltips,
+// popups reaching over the view) are drawn into the window every frame, after the panels.
+class PanelCache {
+ public:
+  void draw(Renderer& r, ImDrawData* dd, const Viewport* areas, int n, const Eigen::Vector4f& colour, int w, int h) {
+    std::vector<ImDrawList*> lists[3], overlay;
+    for (int i = 0; i < dd->CmdListsCount; ++i) {
+      ImDrawList* l = dd->CmdLists[i];
+      // Where it draws: each command's vertices within its clip rectangle (a window's first
+      // command is clipped to the whole display; the rows of a scrolled panel reach beyond it).
+      float x0 = INFINITY, y0 = INFINITY, x1 = -INFINITY, y1 = -INFINITY;
+      bool plain = true;
+      for (const ImDrawCmd& c : l->CmdBuffer) {
+        plain = plain && c.UserCallback == nullptr;
+        float cx0 = INFINITY, cy0 = INFINITY, cx1 = -INFINITY, cy1 = -INFINITY;
+        for (unsigned e = c.IdxOffset; e < c.IdxOffset + c.ElemCount && e < unsigned(l->IdxBuffer.Size); ++e) {
+          const ImVec2& p = l->VtxBuffer[int(c.VtxOffset + l->IdxBuffer[int(e)])].pos;
+          cx0 = std::min(cx0, p.x), cy0 = std::min(cy0, p.y), cx1 = std::max(cx1, p.x), cy1 = std::max(cy1, p.y);
+        }
+        if (cx0 > cx1) continue;  // nothing drawn
+        x0 = std::min(x0, std::max(cx0, c.ClipRect.x)), y0 = std::min(y0, std::max(cy0, c.ClipRect.y));
+        x1 = std::max(x1, std::min(cx1, c.ClipRect.z)), y1 = std::max(y1, std::min(cy1, c.ClipRect.w));
+      }
+      int area = -1;
+      constexpr float kFringe = 2;  // px: anti-aliased borders reach a pixel out
+      for (int k = 0; k < n && area < 0 && plain && x0 <= x1; ++k)
+        if (x0 >= areas[k].x - kFringe && y0 >= areas[k].y - kFringe && x1 <= areas[k].x + areas[k].width + kFringe &&
+            y1 <= areas[k].y + areas[k].height + kFringe)
+          area = k;
+      (area >= 0 ? lists[area] : overlay).push_back(l);
+    }
+    const bool resized = w != width_ || h != height_;
+    width_ = w, height_ = h;
+    // This frame's signatures, and whether any panel differs from the last frame's.
+    bool changed = resized || n != last_count_;
+    last_count_ = n;
+    for (int k = 0; k < n; ++k) {
+      std::vector<unsigned char>& sig = scratch_;
+      sig.clear();
+      for (const ImDrawList* l : lists[k]) {
+        append(sig, l->VtxBuffer.Data, l->VtxBuffer.Size * sizeof(ImDrawVert));
+        append(sig, l->IdxBuffer.Data, l->IdxBuffer.Size * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& c : l->CmdBuffer) {
+          append(sig, &c.ClipRect, sizeof c.ClipRect);
+          append(sig, &c.TextureId, sizeof c.TextureId);
+          append(sig, &c.VtxOffset, sizeof c.VtxOffset);
+          append(sig, &c.IdxOffset, sizeof c.IdxOffset);
+          append(sig, &c.ElemCount, sizeof c.ElemCount);
+        }
+      }
+      changed = changed || sig != last_[k];
+      last_[k].swap(sig);
+    }
+    if (resized) held_valid_[0] = held_valid_[1] = held_valid_[2] = false;
+    if (changed) {
+      // While a panel changes every frame (a drag), drawing it into the copy would only add the
+      // copying: the panels are drawn into the window, as without the copy.
+      r.fill(areas, n, colour, h);
+      render(dd, {&lists[0], &lists[1], &lists[2], &overlay});
+      ++direct;
+      return;
+    }
+    // Unchanged since the last frame: the copy is brought up to date (once), then copied.
+    for (int k = 0; k < n; ++k) {
+      if (held_valid_[k] && held_[k] == last_[k]) continue;
+      held_[k] = last_[k];
+      held_valid_[k] = true;
+      r.bind_panels(w, h);
+      r.fill(&areas[k], 1, colour, h);
+      render(dd, {&lists[k]});
+      ++redrawn;
+    }
+    r.unbind_panels();
+    r.copy_panels(areas, n, h);
+    render(dd, {&overlay});
+    ++copied;
+  }
+  // Frames with the panels drawn into the window; panels drawn into the copy; frames copied.
+  int direct = 0, redrawn = 0, copied = 0;
+
+ private:
+  static void append(std::vector<unsigned char>& v, const void* p, std::size_t bytes) {
+    const auto* b = static_cast<const unsigned char*>(p);
+    v.insert(v.end(), b, b + bytes);
+  }
+  static void render(ImDrawData* dd, std::initializer_list<const std::vector<ImDrawList*>*> parts) {
+    std::vector<ImDrawList*> lists;
+    for (const auto* p : parts) lists.insert(lists.end(), p->begin(), p->end());
+    if (lists.empty()) return;
+    ImDrawData part = *dd;
+    part.CmdLists = lists.data();
+    part.CmdListsCount = int(lists.size());
+    part.TotalVtxCount = part.TotalIdxCount = 0;
+    for (const ImDrawList* l : lists) part.TotalVtxCount += l->VtxBuffer.Size, part.TotalIdxCount += l->IdxBuffer.Size;
+    ImGui_ImplOpenGL3_RenderDrawData(&part);
+  }
+  std::vector<unsigned char> last_[3], held_[3], scratch_;  // last frame's signatures; what the copy holds
+  bool held_valid_[3] = {false, false, false};
+  int width_ = 0, height_ = 0, last_count_ = 0;
 };
 
 App* app_of(GLFWwindow* w) { return static_cast<App*>(glfwGetWindowUserPointer(w)); }
@@ -427,6 +536,9 @@ int run_app(const AppOptions& o) {
   app.editor.ranges_on_worker(!step_frames);
   std::vector<double> ranges_times;  // the worker's, per set of ranges collected (s)
   std::string script_screenshot;  // a script's `screenshot FILE`, written after this frame is drawn
+  // Multisampled windows (hardware) draw the panels directly: a blit into them is not allowed.
+  PanelCache panel_cache;
+  auto timings_shown_at = start;
   int exit_code = 0;
   while (!glfwWindowShouldClose(window)) {
     glfwPollEvents();
@@ -515,6 +627,13 @@ int run_app(const AppOptions& o) {
     if (dt > 0) app.panels.fps = frame < 2 ? 1 / dt : (1 - kSmoothing) * app.panels.fps + kSmoothing / dt;
     app.panels.engine_seconds_smoothed =
         frame == 0 ? doc.engine_seconds : (1 - kSmoothing) * app.panels.engine_seconds_smoothed + kSmoothing * doc.engine_seconds;
+    // The numbers shown change a few times a second: readable, and the panel is not drawn
+    // again every frame for them alone.
+    if (frame == 0 || std::chrono::duration<double>(now - timings_shown_at).count() >= kTimingsShownEvery) {
+      app.panels.fps_shown = app.panels.fps;
+      app.panels.engine_seconds_shown = app.panels.engine_seconds_smoothed;
+      timings_shown_at = now;
+    }
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -533,13 +652,16 @@ int run_app(const AppOptions& o) {
     static const Scene kEmptyScene;
     app.renderer->draw(o.empty_scene ? kEmptyScene : app.scene, app.camera, app.viewport(), app.width, app.height);
     if (measuring) glFinish(), draw_times.push_back(seconds_since(t_draw)), t_draw = std::chrono::steady_clock::now();
-    if (app.show_panels) {
-      Viewport panels[3];
-      app.renderer->fill(panels, panel_areas(app.width, app.height, app.playback.loaded(), panels), panel_colour, app.height);
-    }
     // Hover for the next frame's tooltip, from this frame's depth (skipped while dragging).
     if (app.pointer_moved && !ImGui::GetIO().WantCaptureMouse && !ImGui::IsAnyMouseDown()) app.panels.hovered_line = hovered_line(app);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    Viewport panels[3];
+    const int panel_count = app.show_panels ? panel_areas(app.width, app.height, app.playback.loaded(), panels) : 0;
+    if (panel_count > 0 && samples == 0) {
+      panel_cache.draw(*app.renderer, ImGui::GetDrawData(), panels, panel_count, panel_colour, app.width, app.height);
+    } else {
+      app.renderer->fill(panels, panel_count, panel_colour, app.height);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
     if (measuring) glFinish(), panel_times.push_back(seconds_since(t_draw));
     ++frame;
     if (!script_screenshot.empty()) {
@@ -583,8 +705,10 @@ int run_app(const AppOptions& o) {
     if (!ranges_times.empty())
       std::printf("feasible ranges on the worker: %zu sets, median %.1f us each\n", ranges_times.size(),
                   ranges_times[ranges_times.size() / 2] * 1e6);
-    std::printf("uploads of changed tubes and floor: %d in %d frames, %.1f MB\n", app.renderer->uploads(), frame,
-                app.renderer->uploaded_bytes() / 1e6);
+    std::printf("uploads of changed tubes and floor: %d in %d frames, %.1f MB; panels drawn %d times, copied %d "
+                "times (%d panels drawn into the copy)\n",
+                app.renderer->uploads(), frame, app.renderer->uploaded_bytes() / 1e6, panel_cache.direct, panel_cache.copied,
+                panel_cache.redrawn);
     std::printf("median ms per frame: scene build %.2f, 3D draw %.2f, panels %.2f, swap %.2f\n", median_ms(scene_times),
                 median_ms(draw_times), median_ms(panel_times), median_ms(swap_times));
     if (app.run.frames() > 0)

@@ -217,6 +217,7 @@ Renderer::Mesh Renderer::make_cylinder(int segments) {
 Renderer::~Renderer() {
   for (Mesh* m : {&sphere_, &cylinder_, &thin_sphere_, &thin_cylinder_, &tubes_.mesh, &loads_.mesh, &floor_.mesh}) free_mesh(*m);
   for (Mesh& m : bones_) free_mesh(m);
+  if (panels_fbo_) glDeleteFramebuffers(1, &panels_fbo_), glDeleteTextures(1, &panels_texture_);
   glDeleteProgram(program_);
 }
 
@@ -382,6 +383,39 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
   glDisable(GL_CULL_FACE);
   glBindVertexArray(0);
   glViewport(0, 0, fb_w, fb_h);
+}
+
+void Renderer::bind_panels(int w, int h) {
+  if (!panels_fbo_ || w != panels_width_ || h != panels_height_) {
+    if (panels_fbo_) glDeleteFramebuffers(1, &panels_fbo_), glDeleteTextures(1, &panels_texture_);
+    glGenTextures(1, &panels_texture_);
+    glBindTexture(GL_TEXTURE_2D, panels_texture_);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_BGRA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glGenFramebuffers(1, &panels_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, panels_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, panels_texture_, 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("the panels' framebuffer is incomplete");
+    panels_width_ = w, panels_height_ = h;
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, panels_fbo_);
+  glViewport(0, 0, w, h);
+}
+
+void Renderer::unbind_panels() { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+
+void Renderer::copy_panels(const Viewport* rects, int count, int fb_h) {
+  if (!panels_fbo_) return;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, panels_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  for (int k = 0; k < count; ++k) {
+    const int x0 = rects[k].x, y0 = fb_h - rects[k].y - rects[k].height;
+    glBlitFramebuffer(x0, y0, x0 + rects[k].width, y0 + rects[k].height, x0, y0, x0 + rects[k].width, y0 + rects[k].height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
 void Renderer::fill(const Viewport* rects, int count, const Eigen::Vector4f& colour, int fb_h) {

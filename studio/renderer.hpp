@@ -28,6 +28,14 @@ class Renderer {
   // Fills window rectangles (top-left origin) with an opaque colour by a scissored clear.
   void fill(const Viewport* rects, int count, const Eigen::Vector4f& colour, int fb_height);
   int draw_calls() const { return draw_calls_; }
+  // An offscreen copy of the window's panels, kept between frames, so that a panel whose
+  // contents did not change is copied into the window instead of drawn again (the app decides
+  // which changed). bind_panels() makes it the target (sized to the window; a resize clears
+  // it), unbind_panels() the window again; copy_panels() copies rectangles of it to the window.
+  // Needs a single-sampled window (a blit into a multisampled one is not allowed).
+  void bind_panels(int fb_width, int fb_height);
+  void unbind_panels();
+  void copy_panels(const Viewport* rects, int count, int fb_height);
   // Scenes uploaded (their tubes, joint loads and floor) and the bytes sent, since construction.
   int uploads() const { return uploads_; }
   double uploaded_bytes() const { return uploaded_bytes_; }
@@ -64,6 +72,8 @@ class Renderer {
   std::vector<Mesh> bones_;
   Stream tubes_, loads_, floor_;        // rewritten when the scene changes
   std::uint64_t uploaded_serial_ = 0;   // the Scene::serial they hold
+  unsigned panels_fbo_ = 0, panels_texture_ = 0;
+  int panels_width_ = 0, panels_height_ = 0;
   int uploads_ = 0;
   double uploaded_bytes_ = 0;
   int draw_calls_ = 0;

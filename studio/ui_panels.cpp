@@ -326,7 +326,7 @@ void draw_controls(Editor& editor, PanelState& st, int window_height) {
   ImGui::Begin("sinew studio", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   const Document& doc = editor.document();
   // The engine runs on a change only (document.hpp): its time per evaluation, not per frame.
-  ImGui::Text("engine %.1f us/evaluation   %.0f fps", st.engine_seconds_smoothed * 1e6, st.fps);
+  ImGui::Text("engine %.1f us/evaluation   %.0f fps", st.engine_seconds_shown * 1e6, st.fps_shown);
   if (doc.ranges_worker && doc.ranges_seconds > 0)
     ImGui::TextDisabled("feasible ranges %.0f us, on a worker", doc.ranges_seconds * 1e6);
   if (doc.model.scapulothoracic.enabled) ImGui::Text("scapula: %s", scapula_status(doc.data.scapulothoracic.status));

@@ -16,6 +16,7 @@ struct PanelState {
   int chart_joint = 0;
   double fps = 0;
   double engine_seconds_smoothed = 0;
+  double fps_shown = 0, engine_seconds_shown = 0;  // the values on screen, updated a few times a second
   bool reset_view = false;    // set by the panel, handled by the app
   int preset = -1;            // PresetView, or -1
   LineColouring colouring = LineColouring::activation;
