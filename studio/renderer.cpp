@@ -113,6 +113,7 @@ Renderer::Renderer() {
   // position, normal. Their contents are uploaded when the scene changes.
   tubes_ = make_stream(kTubeVertexFloats);
   loads_ = make_stream(kTubeVertexFloats);
+  solids_ = make_stream(kTubeVertexFloats);
   floor_ = make_stream(6);
 }
 
@@ -185,7 +186,9 @@ Renderer::Mesh Renderer::make_sphere(int segments, int rings) {
       const unsigned a = r * (segments + 1) + k, b = a + segments + 1;
       idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
     }
-  return make_mesh(v, idx);
+  Mesh m = make_mesh(v, idx);
+  m.vertices = std::move(v), m.indices = std::move(idx);
+  return m;
 }
 
 Renderer::Mesh Renderer::make_cylinder(int segments) {
@@ -212,10 +215,12 @@ Renderer::Mesh Renderer::make_cylinder(int segments) {
       cap ? idx.insert(idx.end(), {centre, centre + 1 + k, centre + 2 + k})
           : idx.insert(idx.end(), {centre, centre + 2 + k, centre + 1 + k});
   }
-  return make_mesh(v, idx);
+  Mesh m = make_mesh(v, idx);
+  m.vertices = std::move(v), m.indices = std::move(idx);
+  return m;
 }
 Renderer::~Renderer() {
-  for (Mesh* m : {&sphere_, &cylinder_, &thin_sphere_, &thin_cylinder_, &tubes_.mesh, &loads_.mesh, &floor_.mesh}) free_mesh(*m);
+  for (Mesh* m : {&sphere_, &cylinder_, &thin_sphere_, &thin_cylinder_, &tubes_.mesh, &loads_.mesh, &floor_.mesh, &solids_.mesh}) free_mesh(*m);
   for (Mesh& m : bones_) free_mesh(m);
   if (panels_fbo_) glDeleteFramebuffers(1, &panels_fbo_), glDeleteTextures(1, &panels_texture_);
   glDeleteProgram(program_);
@@ -240,6 +245,33 @@ Renderer::Mesh Renderer::make_mesh(const std::vector<float>& vertices, const std
   return m;
 }
 
+const Renderer::Mesh& Renderer::unit_mesh(const Solid& s) const {
+  const bool thin = s.world_T_shape.block<3, 1>(0, 0).norm() < kThinRadius;  // the x scale is the radius
+  return s.shape == Shape::sphere ? (thin ? thin_sphere_ : sphere_) : (thin ? thin_cylinder_ : cylinder_);
+}
+
+// One draw call for every opaque solid (joints, frame axes, the generated bones and hand)
+// instead of one each: the software rasteriser pays for each call's state and uniforms more
+// than for these few thousand vertices, transformed here once per scene.
+void Renderer::batch_solids(const Scene& scene) {
+  solid_vertices_.clear();
+  solid_indices_.clear();
+  for (const Solid& s : scene.solids) {
+    if (s.colour.w() < 1) continue;
+    const Mesh& m = unit_mesh(s);
+    const Eigen::Matrix3f a = s.world_T_shape.block<3, 3>(0, 0), normal = a.inverse().transpose();
+    const Eigen::Vector3f t = s.world_T_shape.block<3, 1>(0, 3);
+    const std::uint32_t first = std::uint32_t(solid_vertices_.size() / kTubeVertexFloats);
+    for (std::size_t k = 0; k + 5 < m.vertices.size(); k += 6) {
+      const Eigen::Vector3f p = a * Eigen::Vector3f(m.vertices[k], m.vertices[k + 1], m.vertices[k + 2]) + t;
+      const Eigen::Vector3f n = (normal * Eigen::Vector3f(m.vertices[k + 3], m.vertices[k + 4], m.vertices[k + 5])).normalized();
+      solid_vertices_.insert(solid_vertices_.end(), {p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), s.colour.x(), s.colour.y(), s.colour.z(), 1.0f});
+    }
+    for (unsigned i : m.indices) solid_indices_.push_back(first + i);
+  }
+  upload(solids_, solid_vertices_, solid_indices_);
+}
+
 void Renderer::set_model(const Eigen::Matrix4f& world_T_shape, const Eigen::Matrix4f& vp) {
   const Eigen::Matrix4f mvp = vp * world_T_shape;
   const Eigen::Matrix3f normal = world_T_shape.block<3, 3>(0, 0).inverse().transpose();
@@ -251,8 +283,7 @@ void Renderer::set_model(const Eigen::Matrix4f& world_T_shape, const Eigen::Matr
 void Renderer::draw_solid(const Solid& s, const Eigen::Matrix4f& vp) {
   set_model(s.world_T_shape, vp);
   glUniform4fv(u_colour_, 1, s.colour.data());
-  const bool thin = s.world_T_shape.block<3, 1>(0, 0).norm() < kThinRadius;  // the x scale is the radius
-  const Mesh& m = s.shape == Shape::sphere ? (thin ? thin_sphere_ : sphere_) : (thin ? thin_cylinder_ : cylinder_);
+  const Mesh& m = unit_mesh(s);
   glBindVertexArray(m.vao);
   glDrawElements(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr);
   ++draw_calls_;
@@ -305,6 +336,7 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
     upload(tubes_, scene.tubes.vertices, scene.tubes.indices);
     upload(loads_, scene.loads.vertices, scene.loads.indices);
     upload_floor(scene);
+    batch_solids(scene);
     uploaded_serial_ = scene.serial;
     ++uploads_;
   }
@@ -346,11 +378,10 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
     ++draw_calls_;
   }
   std::vector<const Solid*> translucent;
-  for (const Solid& s : scene.solids) {
+  for (const Solid& s : scene.solids)
     if (s.colour.w() < 1) translucent.push_back(&s);
-    else draw_solid(s, vpm);
-  }
   set_model(Eigen::Matrix4f::Identity(), vpm);
+  draw_tubes(solids_);
   draw_tubes(tubes_);
   if (!scene.wire_solids.empty()) {
     glDisable(GL_CULL_FACE);

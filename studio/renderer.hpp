@@ -49,6 +49,9 @@ class Renderer {
   struct Mesh {
     unsigned vao = 0, vbo = 0, ebo = 0;
     int index_count = 0;
+    // The unit shapes keep their vertices (position, normal) and indices, to be batched.
+    std::vector<float> vertices;
+    std::vector<unsigned> indices;
   };
   Mesh make_mesh(const std::vector<float>& vertices, const std::vector<unsigned>& indices);
   void free_mesh(Mesh& m);
@@ -65,12 +68,17 @@ class Renderer {
   Mesh make_sphere(int segments, int rings);
   Mesh make_cylinder(int segments);
   void draw_solid(const Solid& s, const Eigen::Matrix4f& view_projection);
+  const Mesh& unit_mesh(const Solid& s) const;
+  // The opaque solids of a scene as one batch in world coordinates, vertex-coloured.
+  void batch_solids(const Scene& scene);
 
   unsigned program_ = 0;
   int u_mvp_ = -1, u_model_ = -1, u_normal_ = -1, u_colour_ = -1, u_eye_ = -1, u_key_ = -1, u_fill_ = -1;
   int u_vertex_colour_ = -1, u_unlit_ = -1;
   std::vector<Mesh> bones_;
-  Stream tubes_, loads_, floor_;        // rewritten when the scene changes
+  Stream tubes_, loads_, floor_, solids_;  // rewritten when the scene changes
+  std::vector<float> solid_vertices_;   // batch_solids' workspace
+  std::vector<std::uint32_t> solid_indices_;
   std::uint64_t uploaded_serial_ = 0;   // the Scene::serial they hold
   unsigned panels_fbo_ = 0, panels_texture_ = 0;
   int panels_width_ = 0, panels_height_ = 0;
