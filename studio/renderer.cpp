@@ -340,14 +340,14 @@ void Renderer::draw(const Scene& scene, const Camera& camera, const Viewport& vp
     uploaded_serial_ = scene.serial;
     ++uploads_;
   }
-  // Only the view is cleared: the panels' rectangles are filled by fill(), and a clear of the
-  // whole window costs the software rasteriser as much again as the view's.
-  glViewport(vp.x, fb_h - vp.y - vp.height, vp.width, vp.height);
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(vp.x, fb_h - vp.y - vp.height, vp.width, vp.height);
+  // The whole window is cleared, not the view alone: llvmpipe clears a whole surface by marking
+  // its tiles, a scissored part by drawing over it (measured: the empty scene's 3D time rose
+  // from 1.1-3.2 to 2.9-5.5 ms with the view alone cleared).
+  glViewport(0, 0, fb_w, fb_h);
+  glDisable(GL_SCISSOR_TEST);
   glClearColor(kBackgroundColour.x(), kBackgroundColour.y(), kBackgroundColour.z(), 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glDisable(GL_SCISSOR_TEST);
+  glViewport(vp.x, fb_h - vp.y - vp.height, vp.width, vp.height);
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);

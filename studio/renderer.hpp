@@ -19,8 +19,8 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Clears `vp` (window pixels, top-left origin; the framebuffer is assumed to have the
-  // window's size) and draws the scene into it. The rest of the window is the caller's to fill.
+  // Clears the whole framebuffer and draws the scene into `vp` (window pixels, top-left
+  // origin; the framebuffer is assumed to have the window's size).
   void draw(const Scene& scene, const Camera& camera, const Viewport& vp, int fb_width, int fb_height);
   // Uploads the bone meshes a scene's MeshInstances refer to (replacing any before).
   void set_bone_meshes(const BoneMeshSet& bones);
