@@ -15,6 +15,8 @@
 #include "sinew/model/load_model.hpp"
 #include "sinew/muscles/moment_arms.hpp"
 #include "sinew/kinematics/humerothoracic.hpp"
+#include "sinew/kinematics/rhythm.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 #include "sinew/wrapping/wrap_lines.hpp"
 #include "support/random_posture.hpp"
 
@@ -301,6 +303,31 @@ TEST(MomentArms, ConstrainedFollowsTheRegressionRhythm) {
   const int ghz = model.coordinate_index("GH.z"), trap = model.line_index("trapezius_upper");
   EXPECT_EQ(fixed(ghz, trap), 0.0) << "with AC.z held, the GH.z moment arm of a scapular muscle is zero";
   EXPECT_GT(std::abs(along(ghz, trap)), 1e-3) << "along the rhythm the scapula turns with GH.z";
+}
+
+// The same along the rhythm that drives the clavicle too (`--rhythm`): SC and AC follow every GH
+// step, so the GH rows gain the clavicle's motion as well as the scapula's.
+TEST(MomentArms, ConstrainedFollowsTheRhythmThatDrivesTheClavicle) {
+  Model model = load_default_model();
+  set_scapular_rhythm(model, default_regression_rhythm(model));
+  check_constrained_against_solve(model);
+  // SC is not the user's: its rows are zero; and the clavicle's share of a GH moment arm, the SC
+  // moment arms times SC's sensitivity to GH, is not small for a scapular muscle.
+  Data data = make_data(model);
+  data.q[model.coordinate_index("GH.z")] = 30 * kDeg;
+  evaluate(model, data);
+  Eigen::MatrixXd along(model.coordinates.size(), model.lines.size()), s(6, model.coordinates.size());
+  ASSERT_EQ(compute_constrained_moment_arms(model, data, along), ScapulothoracicStatus::converged);
+  ASSERT_EQ(scapulothoracic_sensitivity(model, data, s), ScapulothoracicStatus::converged);
+  for (const char* name : {"SC.z", "SC.y", "SC.x", "AC.z", "AC.y", "AC.x"})
+    EXPECT_EQ(along.row(model.coordinate_index(name)).cwiseAbs().maxCoeff(), 0.0) << name;
+  const int ghz = model.coordinate_index("GH.z"), sc = model.coordinate_index("SC.z");
+  const int trap = model.line_index("trapezius_upper");
+  double clavicle_share = 0.0;
+  for (int k = 0; k < 3; ++k) clavicle_share += s(k, ghz) * data.moment_arms(sc + k, trap);
+  EXPECT_GT(std::abs(clavicle_share), 1e-3) << "the clavicle turns with GH.z and carries the scapula with it";
+  std::printf("trapezius_upper about GH.z at GH.z 30 along the rhythm: %.4f m, of which the clavicle's motion %.4f m\n",
+              along(ghz, trap), clavicle_share);
 }
 
 TEST(MomentArms, SeedMethodAgreesForAStraightSingleBodyLine) {

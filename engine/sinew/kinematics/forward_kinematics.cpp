@@ -19,6 +19,13 @@ double axis_amount(const Model& model, const JointAxis& a, const double* q, doub
 
 }  // namespace
 
+bool is_distal(const Model& model, int joint, int body) {
+  const int child = model.joints[joint].child;
+  for (int b = body; b >= 0; b = model.bodies[b].parent)
+    if (b == child) return true;
+  return false;
+}
+
 Transform joint_transform(const Model& model, const Joint& joint, const double* q) {
   Transform m;
   for (const JointAxis& a : joint.axes) {

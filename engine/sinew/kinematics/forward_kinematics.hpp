@@ -5,6 +5,9 @@
 
 namespace sinew {
 
+// True when `body` is the child of `joint` or lies below it in the hierarchy.
+bool is_distal(const Model& model, int joint, int body);
+
 // The joint transform M(q): the local frame in the reference frame (model.hpp, Joint): the
 // rotation axes in sequence, then the translation axes. `q` is the whole coordinate vector.
 Transform joint_transform(const Model& model, const Joint& joint, const double* q);

@@ -51,4 +51,32 @@ RhythmResidual rhythm_residual(const ScapularRhythm& rhythm, const Mat3& thorax_
 // The lateral rotation the regression asks for at these humerus angles, rad.
 double rhythm_lateral_rotation(const ScapularRhythm& rhythm, const HumerusAngles& h);
 
+// Which Y-Z-X angle of a body on the thorax a regression line sets: the first, Y (protraction:
+// atan2(-x_z, x_x) of the body's x axis), or the second, Z (elevation or lateral rotation:
+// asin(x_y)). Both depend on the body's x axis only; the third, X, is the axial rotation about it.
+enum class YzxAngle { y, z };
+
+// Any regressed angle: offset + elevation * Hz + plane * Hy, with Hz rounded at the apex and the
+// plane term faded in and mapped as above, rad.
+double rhythm_target(const RhythmTerms& terms, const HumerusAngles& h);
+
+// The residual angle(body) - rhythm_target(humerus) and its derivatives by the angular velocities
+// of the body and of the humerus (thorax frame), as rhythm_residual for any regressed angle.
+RhythmResidual regression_residual(const RhythmTerms& terms, YzxAngle angle, const Mat3& thorax_R_body,
+                                   const Mat3& thorax_R_humerus);
+
+// de Groot & Brand 2001's slopes (deg per deg; as coded in DAS3's estimate_shoulder_angles.m):
+// clavicle Y (protraction) +0.120 Hy - 0.242 Hz, clavicle Z (elevation) -0.046 Hy + 0.123 Hz,
+// scapula Z (lateral rotation) -0.079 Hy + 0.396 Hz.
+inline constexpr RhythmTerms kClavicleProtractionSlopes{0.0, -0.242, 0.120};
+inline constexpr RhythmTerms kClavicleElevationSlopes{0.0, 0.123, -0.046};
+inline constexpr RhythmTerms kLateralRotationSlopes{0.0, 0.396, -0.079};
+inline constexpr RhythmTerms kScapulaProtractionSlopes{0.0, -0.049, 0.140};
+
+// The regression driving the clavicle with the published slopes and the model's own rest as the
+// offsets: the clavicle's and scapula's angles at the default posture, less the slopes times the
+// humerus's angles there (Hz = 0 on the default model). For `--rhythm`. The model must have a
+// scapulothoracic contact whose AC joint's parent hangs from the thorax by a ball joint.
+ScapularRhythm default_regression_rhythm(const Model& model);
+
 }  // namespace sinew

@@ -123,13 +123,178 @@ int newton_with_rhythm(const Scapulothoracic& st, const Transform& w, const Tran
   return -1;
 }
 
+// Newton's method on the six equations of the rhythm that drives the clavicle, over the SC and
+// AC coordinates in data.q (from their values there); the bodies are placed by the model's own
+// forward kinematics at every iteration, whose coordinate motions give the Jacobian's columns.
+// Returns the iterations used, or -1 without convergence.
+int newton_with_clavicle(const Model& model, Data& data, GirdleEquations& eq) {
+  using Matrix6d = Eigen::Matrix<double, GirdleEquations::kCount, GirdleEquations::kCount>;
+  using Vector6d = Eigen::Matrix<double, GirdleEquations::kCount, 1>;
+  for (int it = 0; it <= kScapulothoracicMaxIterations; ++it) {
+    forward_kinematics(model, data);
+    girdle_equations(model, data, eq);
+    double angles = 0.0;
+    for (int e = 2; e < GirdleEquations::kCount; ++e) angles = std::max(angles, std::abs(eq.residual[e]));
+    if (eq.distance < kScapulothoracicTolerance && angles < kScapulothoracicTolerance) return it;
+    if (it == kScapulothoracicMaxIterations) break;
+    Matrix6d j;
+    for (int e = 0; e < GirdleEquations::kCount; ++e)
+      for (int a = 0; a < GirdleEquations::kCount; ++a) j(e, a) = eq.derivative(model, data, e, eq.driven[a]);
+    const Eigen::FullPivLU<Matrix6d> lu(j);
+    if (!lu.isInvertible()) return -1;  // no unique pose
+    const Vector6d step = lu.solve(Eigen::Map<const Vector6d>(eq.residual));
+    if (!step.allFinite()) return -1;
+    const double scale = std::min(1.0, 0.5 / step.cwiseAbs().maxCoeff());  // as in newton()
+    for (int a = 0; a < GirdleEquations::kCount; ++a) data.q[eq.driven[a]] -= scale * step[a];
+  }
+  return -1;
+}
+
+// The rhythm that drives the clavicle: SC and AC solved together (GirdleEquations).
+void solve_with_clavicle(const Model& model, Data& data) {
+  const Scapulothoracic& st = model.scapulothoracic;
+  ScapulothoracicResult& result = data.scapulothoracic;
+  const int sc = model.joints[st.clavicle_joint].first_coordinate, ac = model.joints[st.joint].first_coordinate;
+  double start[GirdleEquations::kCount];
+  for (int k = 0; k < 3; ++k) start[k] = data.q[sc + k], start[3 + k] = data.q[ac + k];
+  GirdleEquations eq;
+  int iterations = -1;
+  const bool warm = result.status == ScapulothoracicStatus::converged || result.status == ScapulothoracicStatus::disabled;
+  if (warm) iterations = newton_with_clavicle(model, data, eq);
+  if (iterations < 0 || !eq.posterior) {
+    for (int k = 0; k < 3; ++k) data.q[sc + k] = model.coordinates[sc + k].default_value;
+    for (int k = 0; k < 3; ++k) data.q[ac + k] = model.coordinates[ac + k].default_value;
+    iterations = newton_with_clavicle(model, data, eq);
+  }
+  result.iterations = iterations < 0 ? kScapulothoracicMaxIterations : iterations;
+  result.residual = eq.distance;
+  if (iterations < 0 || !eq.posterior) {
+    // Keep the last good angles in q so the next call warm-starts from a sensible place.
+    for (int k = 0; k < 3; ++k) data.q[sc + k] = start[k], data.q[ac + k] = start[3 + k];
+    result.status = iterations < 0 ? ScapulothoracicStatus::not_converged : ScapulothoracicStatus::no_solution;
+    result.outside_limits = false;
+    return;
+  }
+  data.guide_points_world[0] = eq.guide[0];
+  data.guide_points_world[1] = eq.guide[1];
+  result.status = ScapulothoracicStatus::converged;
+  result.outside_limits = false;
+  for (int a = 0; a < GirdleEquations::kCount; ++a) {
+    const int q = eq.driven[a];
+    const Coordinate& coord = model.coordinates[q];
+    result.outside_limits = result.outside_limits || data.q[q] < coord.lower || data.q[q] > coord.upper;
+  }
+}
+
 }  // namespace
+
+void girdle_equations(const Model& model, const Data& data, GirdleEquations& eq) {
+  const Scapulothoracic& st = model.scapulothoracic;
+  const ScapularRhythm& rhythm = st.rhythm;
+  const int sc = model.joints[st.clavicle_joint].first_coordinate, ac = model.joints[st.joint].first_coordinate;
+  for (int k = 0; k < 3; ++k) eq.driven[k] = sc + k, eq.driven[3 + k] = ac + k;
+  const Transform& thorax = data.world_T_body[st.thorax.body];
+  const Transform thorax_T_world = thorax.inverse();
+  const Vec3 inv_r2 = st.thorax.radii.cwiseInverse().cwiseAbs2();
+  eq.distance = 0.0;
+  eq.posterior = true;
+  for (int k = 0; k < 2; ++k) {
+    eq.guide[k] = data.world_T_body[st.scapula] * st.guide_points[k];
+    const Vec3 d = thorax_T_world * eq.guide[k] - st.thorax.centre;
+    const Vec3 grad = 2.0 * d.cwiseProduct(inv_r2);
+    eq.residual[k] = d.cwiseProduct(d).dot(inv_r2) - 1.0;
+    eq.grad[k] = thorax.rotate(grad);
+    eq.distance = std::max(eq.distance, std::abs(eq.residual[k]) / grad.norm());
+    eq.posterior = eq.posterior && d.z() > 0.0;
+  }
+  const Mat3 thorax_R_world = thorax.rotation.transpose();
+  const Mat3 thorax_R_humerus = thorax_R_world * data.world_T_body[st.humerus].rotation;
+  const int clavicle = model.joints[st.joint].parent;
+  struct Line {
+    const RhythmTerms terms;
+    YzxAngle angle;
+    int body;
+  };
+  const Line lines[3] = {{rhythm.clavicle_protraction, YzxAngle::y, clavicle},
+                         {rhythm.clavicle_elevation, YzxAngle::z, clavicle},
+                         {{rhythm.offset, rhythm.elevation, rhythm.plane}, YzxAngle::z, st.scapula}};
+  for (int k = 0; k < 3; ++k) {
+    const RhythmResidual r = regression_residual(lines[k].terms, lines[k].angle,
+                                                 thorax_R_world * data.world_T_body[lines[k].body].rotation, thorax_R_humerus);
+    eq.residual[2 + k] = r.value;
+    eq.body[2 + k] = lines[k].body;
+    eq.d_body[2 + k] = thorax.rotation * r.d_scapula;  // covectors back to the world frame
+    eq.d_humerus[2 + k] = thorax.rotation * r.d_humerus;
+  }
+  if (rhythm.protraction) {
+    const RhythmResidual r = regression_residual(rhythm.scapula_protraction, YzxAngle::y,
+                                                 thorax_R_world * data.world_T_body[st.scapula].rotation, thorax_R_humerus);
+    eq.held = -1;
+    eq.residual[5] = r.value;
+    eq.body[5] = st.scapula;
+    eq.d_body[5] = thorax.rotation * r.d_scapula;
+    eq.d_humerus[5] = thorax.rotation * r.d_humerus;
+  } else {
+    eq.held = ac;  // AC.z
+    eq.residual[5] = data.q[ac] - model.coordinates[ac].default_value;
+  }
+}
+
+double GirdleEquations::derivative(const Model& model, const Data& data, int e, int u) const {
+  const Scapulothoracic& st = model.scapulothoracic;
+  const int joint = model.coordinates[u].joint;
+  const Twist& motion = data.coordinate_motion[u];
+  if (e < 2) return is_distal(model, joint, st.scapula) ? grad[e].dot(motion.velocity_at(guide[e])) : 0.0;
+  if (e == 5 && held >= 0) return u == held ? 1.0 : 0.0;
+  double d = 0.0;
+  if (is_distal(model, joint, body[e])) d += d_body[e].dot(motion.angular);
+  if (is_distal(model, joint, st.humerus)) d += d_humerus[e].dot(motion.angular);
+  return d;
+}
+
+std::string clavicle_rhythm_problem(const Model& model) {
+  const Scapulothoracic& st = model.scapulothoracic;
+  if (!st.enabled) return "the model has no scapulothoracic contact";
+  const Joint& ac = model.joints[st.joint];
+  const int sc = model.bodies[ac.parent].joint;
+  if (sc < 0 || model.joints[sc].type != JointType::ball || model.joints[sc].parent != st.thorax.body)
+    return "the body above joint '" + ac.name +
+           "' must hang from the thorax by a ball joint (the regression gives the clavicle's angles on the thorax)";
+  const Joint& j = model.joints[sc];
+  for (int k = 0; k < j.coordinate_count; ++k) {
+    const Coordinate& c = model.coordinates[j.first_coordinate + k];
+    if (c.driver != CoordinateDriver::user && c.driver != CoordinateDriver::scapulothoracic)
+      return "coordinate '" + c.name + "' of joint '" + j.name + "' is " + to_string(c.driver) +
+             ": a rhythm that drives the clavicle solves all of the joint's coordinates";
+  }
+  for (const CoordinateCoupler& k : model.couplers)
+    if (model.coordinates[k.independent].joint == sc)
+      return "coordinate '" + model.coordinates[k.dependent].name + "' is coupled to '" +
+             model.coordinates[k.independent].name + "', which a rhythm that drives the clavicle solves";
+  return "";
+}
+
+void set_scapular_rhythm(Model& model, const ScapularRhythm& rhythm) {
+  Scapulothoracic& st = model.scapulothoracic;
+  st.rhythm = rhythm;
+  if (st.clavicle_joint < 0) st.clavicle_joint = model.bodies[model.joints[st.joint].parent].joint;
+  const Joint& sc = model.joints[st.clavicle_joint];
+  for (int k = 0; k < sc.coordinate_count; ++k) {
+    CoordinateDriver& driver = model.coordinates[sc.first_coordinate + k].driver;
+    if (rhythm.clavicle) driver = CoordinateDriver::scapulothoracic;
+    else if (driver == CoordinateDriver::scapulothoracic) driver = CoordinateDriver::user;
+  }
+}
 
 void solve_scapulothoracic(const Model& model, Data& data) {
   const Scapulothoracic& st = model.scapulothoracic;
   ScapulothoracicResult& result = data.scapulothoracic;
   if (!st.enabled) {
     result = ScapulothoracicResult{};
+    return;
+  }
+  if (st.rhythm.clavicle) {
+    solve_with_clavicle(model, data);
     return;
   }
   const Joint& ac = model.joints[st.joint];

@@ -101,20 +101,39 @@ struct Ellipsoid {
   Vec3 radii = Vec3::Ones();       // m, semi-axes along the body's x, y, z
 };
 
+// One regressed girdle angle (rad) of the scapulohumeral rhythm: offset + elevation * Hz + plane * Hy,
+// Hz and Hy the humerus's thoracohumeral elevation and plane of elevation (kinematics/rhythm.hpp).
+struct RhythmTerms {
+  double offset = 0.0;             // rad, the angle with the arm hanging (Hz = 0)
+  double elevation = 0.0;          // rad per rad
+  double plane = 0.0;              // rad per rad
+};
+
 // How the scapula's one free rotation is set once the two guide points are on the thorax
-// (docs/conventions.md). Two forms:
+// (docs/conventions.md). Three forms:
 //  - upward rotation on the clavicle: AC.z = offset + ratio * (GH elevation), GH elevation being
 //    the angle between the humeral long axis and the GH reference frame's y axis; ratio = 0
 //    holds AC.z at `offset`;
 //  - regression (the scapulohumeral rhythm of de Groot & Brand 2001, kinematics/rhythm.hpp): the
 //    scapula's lateral rotation on the thorax = offset + elevation * Hz + plane * Hy, with Hz and
-//    Hy the humerus's thoracohumeral elevation and plane of elevation.
+//    Hy the humerus's thoracohumeral elevation and plane of elevation; SC stays the user's;
+//  - regression driving the clavicle too (`clavicle`): the clavicle's protraction and elevation
+//    on the thorax follow their regressions as well, the scapula's lateral rotation its own, and
+//    AC.z is held at its default; SC and AC are then all solved (kinematics/scapulothoracic.hpp,
+//    GirdleEquations).
 struct ScapularRhythm {
   double offset = 0.0;             // rad: AC.z, or the lateral rotation with the arm hanging
   double ratio = 0.0;              // rad per rad (upward rotation form)
   double elevation = 0.0;          // rad per rad (regression)
   double plane = 0.0;              // rad per rad (regression)
   bool regression = false;         // the regression form
+  bool clavicle = false;           // the regression drives the clavicle (SC) too
+  RhythmTerms clavicle_protraction;  // DSEM clavicle Y (Cy) on the thorax (clavicle form)
+  RhythmTerms clavicle_elevation;    // DSEM clavicle Z (Cz) on the thorax (clavicle form)
+  // Clavicle form: the scapula's protraction (DSEM Y, Sy) follows its regression instead of AC.z
+  // being held. Solves fewer postures, mostly far outside DAS3's AC ranges (docs/validation.md).
+  bool protraction = false;
+  RhythmTerms scapula_protraction;
 };
 
 // A ligament from the body the scapula hangs from (the clavicle) to the scapula, held in the
@@ -130,6 +149,7 @@ struct GirdleLigament {
 struct Scapulothoracic {
   bool enabled = false;
   int joint = -1;                  // the joint whose angles are solved (AC)
+  int clavicle_joint = -1;         // the joint above it (SC), solved too when the rhythm drives the clavicle
   int scapula = -1;                // body carrying the guide points
   int humerus = -1;                // body whose elevation drives the rhythm
   Ellipsoid thorax;

@@ -7,16 +7,10 @@
 
 #include "sinew/kinematics/forward_kinematics.hpp"
 #include "sinew/kinematics/rhythm.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 #include "sinew/muscles/line_forces.hpp"
 
 namespace sinew {
-
-bool is_distal(const Model& model, int joint, int body) {
-  const int child = model.joints[joint].child;
-  for (int b = body; b >= 0; b = model.bodies[b].parent)
-    if (b == child) return true;
-  return false;
-}
 
 void compute_moment_arms(const Model& model, Data& data) {
   // SPEC §3: the moment arm about q_c is the power of a unit tension on the bodies distal to
@@ -182,6 +176,32 @@ Vec3 sensitivity_column(const Model& model, const Data& data, const ContactLinea
   return -(lin.j_inv * rhs);
 }
 
+// The rhythm that drives the clavicle: six equations over the SC and AC coordinates
+// (kinematics/scapulothoracic.hpp, GirdleEquations); ∂q_driven/∂q_u = -J⁻¹ ∂(equations)/∂q_u.
+using GirdleMatrix = Eigen::Matrix<double, GirdleEquations::kCount, GirdleEquations::kCount>;
+using GirdleVector = Eigen::Matrix<double, GirdleEquations::kCount, 1>;
+
+bool linearise_girdle(const Model& model, const Data& data, GirdleEquations& eq, Eigen::FullPivLU<GirdleMatrix>& lu) {
+  girdle_equations(model, data, eq);
+  GirdleMatrix j;
+  for (int e = 0; e < GirdleEquations::kCount; ++e)
+    for (int a = 0; a < GirdleEquations::kCount; ++a) j(e, a) = eq.derivative(model, data, e, eq.driven[a]);
+  lu.compute(j);
+  return lu.isInvertible() && j.allFinite();
+}
+
+bool is_driven(const GirdleEquations& eq, int u) {
+  return std::find(std::begin(eq.driven), std::end(eq.driven), u) != std::end(eq.driven);
+}
+
+GirdleVector girdle_sensitivity_column(const Model& model, const Data& data, const GirdleEquations& eq,
+                                       const Eigen::FullPivLU<GirdleMatrix>& lu, int u) {
+  if (is_driven(eq, u)) return GirdleVector::Zero();
+  GirdleVector rhs;
+  for (int e = 0; e < GirdleEquations::kCount; ++e) rhs[e] = eq.derivative(model, data, e, u);
+  return -lu.solve(rhs);
+}
+
 }  // namespace
 
 ScapulothoracicStatus scapulothoracic_sensitivity(const Model& model, const Data& data,
@@ -189,6 +209,14 @@ ScapulothoracicStatus scapulothoracic_sensitivity(const Model& model, const Data
   out.setZero();
   if (!model.scapulothoracic.enabled) return ScapulothoracicStatus::disabled;
   if (data.scapulothoracic.status != ScapulothoracicStatus::converged) return data.scapulothoracic.status;
+  if (model.scapulothoracic.rhythm.clavicle) {
+    GirdleEquations eq;
+    Eigen::FullPivLU<GirdleMatrix> lu;
+    if (!linearise_girdle(model, data, eq, lu)) return ScapulothoracicStatus::no_solution;
+    for (int u = 0; u < static_cast<int>(model.coordinates.size()); ++u)
+      out.col(u) = girdle_sensitivity_column(model, data, eq, lu, u);
+    return ScapulothoracicStatus::converged;
+  }
   ContactLinearisation lin;
   if (!linearise(model, data, lin)) return ScapulothoracicStatus::no_solution;
   for (int u = 0; u < static_cast<int>(model.coordinates.size()); ++u)
@@ -231,6 +259,24 @@ ScapulothoracicStatus compute_constrained_moment_arms(const Model& model, const 
   out = data.moment_arms;
   if (!model.couplers.empty()) coupled_moment_arms(model, data, out);
   if (!model.scapulothoracic.enabled) return ScapulothoracicStatus::disabled;
+  if (model.scapulothoracic.rhythm.clavicle) {
+    GirdleEquations eq;
+    Eigen::FullPivLU<GirdleMatrix> lu;
+    if (data.scapulothoracic.status != ScapulothoracicStatus::converged || !linearise_girdle(model, data, eq, lu)) {
+      out.setZero();
+      return data.scapulothoracic.status == ScapulothoracicStatus::converged ? ScapulothoracicStatus::no_solution
+                                                                             : data.scapulothoracic.status;
+    }
+    for (int u = 0; u < static_cast<int>(model.coordinates.size()); ++u) {
+      if (is_driven(eq, u)) {
+        out.row(u).setZero();  // driven by the rhythm and the contact, not a user coordinate
+        continue;
+      }
+      const GirdleVector s = girdle_sensitivity_column(model, data, eq, lu, u);
+      for (int a = 0; a < GirdleEquations::kCount; ++a) out.row(u) += s[a] * data.moment_arms.row(eq.driven[a]);
+    }
+    return ScapulothoracicStatus::converged;
+  }
   ContactLinearisation lin;
   if (data.scapulothoracic.status != ScapulothoracicStatus::converged || !linearise(model, data, lin)) {
     out.setZero();

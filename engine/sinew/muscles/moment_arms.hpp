@@ -11,6 +11,7 @@
 // Unit: m. Torques (F_max × moment arm) in N·m, about the same axes.
 #include <span>
 
+#include "sinew/kinematics/forward_kinematics.hpp"  // is_distal
 #include "sinew/model/data.hpp"
 #include "sinew/model/model.hpp"
 
@@ -20,9 +21,6 @@ namespace sinew {
 inline double axial_moment(const Vec3& axis, const Vec3& axis_origin, const Vec3& point, const Vec3& force) {
   return axis.dot((point - axis_origin).cross(force));
 }
-
-// True when `body` is the child of `joint` or lies below it in the hierarchy.
-bool is_distal(const Model& model, int joint, int body);
 
 // Exact moment arms of every line about every coordinate into data.moment_arms and
 // F_max × moment arm into data.max_torques. Needs the placed bodies (forward kinematics) and
@@ -47,9 +45,9 @@ void compute_moment_arms_seed_method(const Model& model, const Data& data, Eigen
 // with CoordinateCouplerConstraints) and the AC angles follow the scapulothoracic solve (the
 // rhythm and both guide points on the thorax). Rows of coordinates that are not set by the user
 // are zero. Chain rule over the exact moment arms:
-//   r_u + Σ_a r_a ∂q_a/∂q_u   (a = the AC coordinates),
+//   r_u + Σ_a r_a ∂q_a/∂q_u   (a = the AC coordinates, and SC's when the rhythm drives the clavicle),
 // with ∂q_a/∂q_u from the implicit function theorem on the two contact equations and the
-// rhythm's (either form, kinematics/scapulothoracic.hpp).
+// rhythm's (any form, kinematics/scapulothoracic.hpp).
 // Needs compute_moment_arms first. Writes `out` [n_coordinates × n_lines] (AC rows: zero), m.
 // Returns converged when the contact pose was solved and its linearisation is regular; disabled
 // (out = data.moment_arms) when the model has no scapulothoracic contact; otherwise the failure
@@ -57,9 +55,10 @@ void compute_moment_arms_seed_method(const Model& model, const Data& data, Eigen
 ScapulothoracicStatus compute_constrained_moment_arms(const Model& model, const Data& data,
                                                       Eigen::Ref<Eigen::MatrixXd> out);
 
-// ∂q_a/∂q_u for every AC coordinate a (rows, in AC.z, AC.y, AC.x order) and every coordinate u
-// (columns), at the current posture. Zero columns for the AC coordinates themselves.
-// Writes `out` [3 × n_coordinates]; status as compute_constrained_moment_arms. For tests.
+// ∂q_a/∂q_u for every solved coordinate a (rows: AC.z, AC.y, AC.x; or SC.z, SC.y, SC.x, AC.z,
+// AC.y, AC.x when the rhythm drives the clavicle) and every coordinate u (columns), at the
+// current posture. Zero columns for the solved coordinates themselves.
+// Writes `out` [3 or 6 × n_coordinates]; status as compute_constrained_moment_arms. For tests.
 ScapulothoracicStatus scapulothoracic_sensitivity(const Model& model, const Data& data,
                                                   Eigen::Ref<Eigen::MatrixXd> out);
 
