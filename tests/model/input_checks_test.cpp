@@ -257,6 +257,46 @@ TEST(ModelInput, RhythmIsOneFormOrTheOther) {
   }
 }
 
+TEST(ModelInput, RhythmMayDriveTheClavicle) {
+  const std::string fixed = "rhythm: {offset: 0.65460403, ratio: 0}";
+  std::string text = test::default_model_text();
+  const auto at = text.find(fixed);
+  ASSERT_NE(at, std::string::npos);
+  const std::string clavicle =
+      "clavicle: {protraction: {offset: -33.5, elevation: -0.242, plane: 0.12}, elevation: {offset: 5, elevation: 0.123, plane: -0.046}}";
+  const Model m = load_model_text(
+      std::string(text).replace(at, fixed.size(), "rhythm: {offset: 30, elevation: 0.396, plane: -0.079, " + clavicle + "}"),
+      "clavicle.yaml");
+  EXPECT_TRUE(m.scapulothoracic.rhythm.clavicle);
+  EXPECT_EQ(m.scapulothoracic.clavicle_joint, m.joint_index("SC"));
+  EXPECT_NEAR(m.scapulothoracic.rhythm.clavicle_protraction.offset, -33.5 * M_PI / 180, 1e-15);
+  EXPECT_EQ(m.scapulothoracic.rhythm.clavicle_elevation.plane, -0.046);
+  for (const char* name : {"SC.z", "SC.y", "SC.x"})
+    EXPECT_EQ(m.coordinates[m.coordinate_index(name)].driver, CoordinateDriver::scapulothoracic) << name;
+  // The clavicle follows the regression form only.
+  try {
+    load_model_text(std::string(text).replace(at, fixed.size(), "rhythm: {offset: 30, ratio: 0, " + clavicle + "}"),
+                    "ratio.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "scapulothoracic.rhythm.clavicle");
+    EXPECT_GT(e.line(), 0);
+  }
+  // An SC coordinate the model locks cannot be driven by the rhythm.
+  std::string locked = std::string(text).replace(at, fixed.size(), "rhythm: {offset: 30, elevation: 0.396, plane: -0.079, " + clavicle + "}");
+  const std::string scx = "x: {range: [-5, 30], default: 29.61326795}";
+  const auto x_at = locked.find(scx);
+  ASSERT_NE(x_at, std::string::npos);
+  locked.replace(x_at, scx.size(), "x: {range: [-5, 30], default: 29.61326795, driver: locked}");
+  try {
+    load_model_text(locked, "locked.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "scapulothoracic.rhythm.clavicle");
+    EXPECT_NE(std::string(e.what()).find("SC.x"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ModelInput, HugeDirectionsAreTheDirectionsTheySay) {
   // A cylinder axis [1e300, 1e300, 0]: its norm overflows a naive sqrt of squares.
   std::string text = test::default_model_text();

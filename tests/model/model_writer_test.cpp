@@ -13,6 +13,8 @@
 
 #include "sinew/evaluate.hpp"
 #include "sinew/model/data.hpp"
+#include "sinew/kinematics/rhythm.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/model/model_writer.hpp"
 #include "support/model_differences.hpp"
@@ -98,6 +100,22 @@ TEST(ModelWriter, RegressionRhythmReadsBackEqual) {
   original.scapulothoracic.rhythm.plane = -0.079;
   const Model again = load_model_text(model_yaml(original), "written.yaml");
   EXPECT_EQ(differences(original, again), "");
+}
+
+// The rhythm that drives the clavicle (`--rhythm`), and its variant with the scapula's protraction
+// imposed: the coefficients, and the SC coordinates as driven, read back.
+TEST(ModelWriter, ClavicleRhythmReadsBackEqual) {
+  Model original = load_default_model();
+  ScapularRhythm r = default_regression_rhythm(original);
+  set_scapular_rhythm(original, r);
+  Model again = load_model_text(model_yaml(original), "written.yaml");
+  EXPECT_EQ(differences(original, again), "");
+  EXPECT_EQ(again.coordinates[again.coordinate_index("SC.x")].driver, CoordinateDriver::scapulothoracic);
+  r.protraction = true;
+  set_scapular_rhythm(original, r);
+  again = load_model_text(model_yaml(original), "written.yaml");
+  EXPECT_EQ(differences(original, again), "");
+  EXPECT_TRUE(again.scapulothoracic.rhythm.protraction);
 }
 
 // Names and notes are any text: each is written plain only when YAML reads it back as the same

@@ -130,6 +130,19 @@ inline std::string differences(const Model& a, const Model& b) {
   d.same(s.rhythm.regression, t.rhythm.regression, "scapulothoracic.rhythm.regression");
   d.same(s.rhythm.elevation, t.rhythm.elevation, "scapulothoracic.rhythm.elevation");
   d.same(s.rhythm.plane, t.rhythm.plane, "scapulothoracic.rhythm.plane");
+  d.same(s.rhythm.clavicle, t.rhythm.clavicle, "scapulothoracic.rhythm.clavicle");
+  d.same(s.rhythm.protraction, t.rhythm.protraction, "scapulothoracic.rhythm.protraction");
+  const RhythmTerms* terms[3][2] = {{&s.rhythm.clavicle_protraction, &t.rhythm.clavicle_protraction},
+                                    {&s.rhythm.clavicle_elevation, &t.rhythm.clavicle_elevation},
+                                    {&s.rhythm.scapula_protraction, &t.rhythm.scapula_protraction}};
+  const char* term_names[3] = {"clavicle_protraction", "clavicle_elevation", "scapula_protraction"};
+  for (int k = 0; k < 3; ++k) {
+    const std::string f = std::string("scapulothoracic.rhythm.") + term_names[k];
+    d.same(terms[k][0]->offset, terms[k][1]->offset, f + ".offset");
+    d.same(terms[k][0]->elevation, terms[k][1]->elevation, f + ".elevation");
+    d.same(terms[k][0]->plane, terms[k][1]->plane, f + ".plane");
+  }
+  if (s.rhythm.clavicle || t.rhythm.clavicle) d.same(s.clavicle_joint, t.clavicle_joint, "scapulothoracic.clavicle_joint");
   const Glenoid &g = a.glenoid, &h = b.glenoid;
   d.same(g.enabled, h.enabled, "glenoid.enabled");
   d.same(g.joint, h.joint, "glenoid.joint");

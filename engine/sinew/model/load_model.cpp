@@ -9,6 +9,7 @@
 
 #include "sinew/input_limits.hpp"
 #include "sinew/io/text_file.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 #include "sinew/math/angles.hpp"
 #include "sinew/model/name_index.hpp"
 #include "sinew/model/near_names.hpp"
@@ -482,6 +483,33 @@ class Loader {
     }
   }
 
+  // The regression driving the clavicle too (model.hpp, ScapularRhythm):
+  //   clavicle: {protraction: {offset, elevation, plane}, elevation: {offset, elevation, plane}}
+  void read_clavicle_rhythm(const YAML::Node& n, const std::string& field) {
+    Scapulothoracic& s = m_.scapulothoracic;
+    if (!s.rhythm.regression)
+      r_.fail(n, field, "the clavicle follows the regression form only: give the rhythm's elevation and plane too");
+    r_.allow_only(n, {"protraction", "elevation", "scapula_protraction"}, field);
+    s.clavicle_joint = m_.bodies[m_.joints[s.joint].parent].joint;
+    s.rhythm.clavicle = true;
+    auto terms = [&](const char* key) {
+      const std::string f = field + "." + key;
+      const YAML::Node t = r_.require(n, key, field);
+      r_.allow_only(t, {"offset", "elevation", "plane"}, f);
+      RhythmTerms out;
+      out.offset = r_.number(r_.require(t, "offset", f), f + ".offset", u_.angle, limits::kAngle);
+      if (t["elevation"]) out.elevation = r_.number(t["elevation"], f + ".elevation", 1.0, limits::kRhythmRatio);
+      if (t["plane"]) out.plane = r_.number(t["plane"], f + ".plane", 1.0, limits::kRhythmRatio);
+      return out;
+    };
+    s.rhythm.clavicle_protraction = terms("protraction");
+    s.rhythm.clavicle_elevation = terms("elevation");
+    if (n["scapula_protraction"]) {
+      s.rhythm.protraction = true;
+      s.rhythm.scapula_protraction = terms("scapula_protraction");
+    }
+  }
+
   void read_scapulothoracic() {
     const YAML::Node n = root_["scapulothoracic"];
     const std::string field = "scapulothoracic";
@@ -512,7 +540,7 @@ class Loader {
       s.guide_points[k] = r_.vec3(guides[k], field + ".guide_points[" + std::to_string(k) + "]", u_.length, limits::kPosition);
     if (n["rhythm"]) {
       const YAML::Node rh = n["rhythm"];
-      r_.allow_only(rh, {"offset", "ratio", "elevation", "plane"}, field + ".rhythm");
+      r_.allow_only(rh, {"offset", "ratio", "elevation", "plane", "clavicle"}, field + ".rhythm");
       if (rh["offset"]) s.rhythm.offset = r_.number(rh["offset"], field + ".rhythm.offset", u_.angle, limits::kAngle);
       if (rh["ratio"]) s.rhythm.ratio = r_.number(rh["ratio"], field + ".rhythm.ratio", 1.0, limits::kRhythmRatio);
       // The regression form (model.hpp, ScapularRhythm): elevation and plane coefficients.
@@ -523,6 +551,7 @@ class Loader {
       if (rh["elevation"])
         s.rhythm.elevation = r_.number(rh["elevation"], field + ".rhythm.elevation", 1.0, limits::kRhythmRatio);
       if (rh["plane"]) s.rhythm.plane = r_.number(rh["plane"], field + ".rhythm.plane", 1.0, limits::kRhythmRatio);
+      if (rh["clavicle"]) read_clavicle_rhythm(rh["clavicle"], field + ".rhythm.clavicle");
     }
     if (n["conoid"]) {
       const YAML::Node c = n["conoid"];
@@ -540,6 +569,11 @@ class Loader {
         r_.fail(joint, field + ".joint", "coordinate '" + c.name + "' of joint '" + jn + "' is " + to_string(c.driver) +
                 ": the scapulothoracic contact sets all of the joint's coordinates");
       c.driver = CoordinateDriver::scapulothoracic;
+    }
+    if (s.rhythm.clavicle) {
+      const std::string problem = clavicle_rhythm_problem(m_);
+      if (!problem.empty()) r_.fail(n["rhythm"]["clavicle"], field + ".rhythm.clavicle", problem);
+      set_scapular_rhythm(m_, s.rhythm);
     }
     // Couplings are applied before the contact is solved (evaluate.cpp): none may follow it.
     for (const CoordinateCoupler& k : m_.couplers)

@@ -275,9 +275,19 @@ class Writer {
     out_ << "  thorax: {body: " << quoted(m_.bodies[s.thorax.body].name) << ", centre: " << vec(s.thorax.centre)
          << ", radii: " << vec(s.thorax.radii) << "}\n";
     out_ << "  guide_points: [" << vec(s.guide_points[0]) << ", " << vec(s.guide_points[1]) << "]\n";
-    if (s.rhythm.regression)
+    if (s.rhythm.regression) {
       out_ << "  rhythm: {offset: " << num(s.rhythm.offset) << ", elevation: " << num(s.rhythm.elevation)
-           << ", plane: " << num(s.rhythm.plane) << "}\n";
+           << ", plane: " << num(s.rhythm.plane);
+      auto terms = [&](const RhythmTerms& t) {
+        return "{offset: " + num(t.offset) + ", elevation: " + num(t.elevation) + ", plane: " + num(t.plane) + "}";
+      };
+      if (s.rhythm.clavicle)
+        out_ << ", clavicle: {protraction: " << terms(s.rhythm.clavicle_protraction)
+             << ", elevation: " << terms(s.rhythm.clavicle_elevation)
+             << (s.rhythm.protraction ? ", scapula_protraction: " + terms(s.rhythm.scapula_protraction) : std::string())
+             << "}";
+      out_ << "}\n";
+    }
     else
       out_ << "  rhythm: {offset: " << num(s.rhythm.offset) << ", ratio: " << num(s.rhythm.ratio) << "}\n";
   }
