@@ -78,6 +78,12 @@ std::vector<CoordinateValue> parse_coordinate_values(const Model& model, const s
     v.text = a;
     if (v.coordinate < 0) throw InputError("", 0, field, "unknown coordinate '" + name + "'" + suggest(name, names));
     const CoordinateDriver driver = model.coordinates[v.coordinate].driver;
+    if (user_only && driver == CoordinateDriver::scapulothoracic && model.scapulothoracic.rhythm.clavicle &&
+        model.coordinates[v.coordinate].joint == model.scapulothoracic.clavicle_joint)
+      throw InputError("", 0, field,
+                       "'" + name + "' is driven by the scapulohumeral rhythm, which moves the clavicle with the arm; to set it, "
+                       "switch the rhythm off (leave out --rhythm, give --scapular-rotation DEG, or drop the model's "
+                       "scapulothoracic.rhythm.clavicle); valid: " + coordinate_names(model, true));
     if (user_only && driver == CoordinateDriver::scapulothoracic)
       throw InputError("", 0, field,
                        "'" + name + "' is solved by the scapulothoracic contact, not set; valid: " +

@@ -5,6 +5,8 @@
 #include "checked_options.hpp"
 #include "sinew/error.hpp"
 #include "sinew/kinematics/humerothoracic.hpp"
+#include "sinew/kinematics/rhythm.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 
 namespace sinew::cli {
 
@@ -20,14 +22,31 @@ void PostureOptions::add_to(CLI::App& command) {
   scapular_rotation_option =
       add_number(command, "--scapular-rotation", scapular_rotation_deg,
                  "Hold the scapula's upward rotation (AC.z) at this angle, degrees, instead of the rhythm", kScapularRotation);
+  add_rhythm_flag(command, rhythm, &rhythm_option);
+}
+
+void add_rhythm_flag(CLI::App& command, bool& rhythm, const CLI::Option** option) {
+  *option = command.add_flag("--rhythm", rhythm,
+                             "Drive the clavicle and scapula by de Groot & Brand's scapulohumeral rhythm (SC and AC "
+                             "solved; slopes from the paper, offsets at the model's default posture)");
+}
+
+void use_regression_rhythm(Model& model) {
+  const std::string problem = clavicle_rhythm_problem(model);
+  if (!problem.empty()) throw InputError("", 0, "--rhythm", "the model " + model.source_file + ": " + problem);
+  set_scapular_rhythm(model, default_regression_rhythm(model));
 }
 
 void PostureOptions::adjust_model(Model& model) const {
+  if (given(rhythm_option) && given(scapular_rotation_option))
+    throw InputError("", 0, "--rhythm", "--rhythm and --scapular-rotation set the scapula two ways: give one");
+  if (given(rhythm_option)) use_regression_rhythm(model);
   if (!given(scapular_rotation_option)) return;
   if (!model.scapulothoracic.enabled)
     throw InputError("", 0, "--scapular-rotation", "the model " + model.source_file + " has no scapulothoracic contact");
-  model.scapulothoracic.rhythm = ScapularRhythm{};  // the fixed form: AC.z held
-  model.scapulothoracic.rhythm.offset = scapular_rotation_deg * kDegree;
+  ScapularRhythm fixed;  // the fixed form: AC.z held; SC the user's again
+  fixed.offset = scapular_rotation_deg * kDegree;
+  set_scapular_rhythm(model, fixed);
 }
 
 std::string coordinate_names(const Model& model, bool user_only) {

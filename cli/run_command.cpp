@@ -15,6 +15,7 @@
 #include "exit_codes.hpp"
 #include "load_options.hpp"
 #include "output_files.hpp"
+#include "posture_options.hpp"
 #include "sinew/batch/motion.hpp"
 #include "sinew/batch/run_motion.hpp"
 #include "sinew/error.hpp"
@@ -34,6 +35,8 @@ struct RunOptions {
   const CLI::Option* angles_option = nullptr;
   LoadOptions criterion;  // --axes, --cost, --exponent: parsed and checked as in `sinew pose`
   bool moment_arms = false, lengths = false, reactions = false;
+  bool rhythm = false;  // --rhythm (posture_options.hpp)
+  const CLI::Option* rhythm_option = nullptr;
   int threads = 0;  // 0 = every core
 };
 
@@ -101,7 +104,8 @@ void run(const GlobalOptions& global, const RunOptions& o) {
     throw InputError("", 0, "--hand-load", "give either --torques or --hand-load, not both");
   ActivationProblem criterion;  // checked before any file is read
   o.criterion.set_cost(criterion);
-  const Model model = load_model_or_default(global.model_file);
+  Model model = load_model_or_default(global.model_file);
+  if (o.rhythm) use_regression_rhythm(model);
   o.criterion.require_loads_for_criterion(model, !o.torques.empty() || !o.hand_load.empty(), "--torques or --hand-load");
   LoadOptions::check_cost_magnitudes(model, criterion);
   if (!o.hand_load.empty()) LoadOptions::require_hand(model, "--hand-load");
@@ -217,6 +221,7 @@ void add_run_command(CLI::App& app, GlobalOptions& global) {
   cmd->add_flag("--lengths", o->lengths, "Also write every line's length, m");
   cmd->add_flag("--reactions", o->reactions,
                 "With loads: also write every joint's reaction force and moment (thorax frame) and the GH force's glenoid angle");
+  add_rhythm_flag(*cmd, o->rhythm, &o->rhythm_option);
   add_whole_number(*cmd, "--threads", o->threads, "Threads (default 0: every core)", 0, kThreadsPerCore * cores());
   o->angles_option = cmd->add_option("--angles", o->angles, "Angle unit of motion tables that do not declare one (CSV): deg or rad")
       ->capture_default_str();

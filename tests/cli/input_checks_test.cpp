@@ -226,6 +226,31 @@ TEST(CliInput, ScapularRotationHoldsAcZOverTheRegression) {
   EXPECT_NE(held.output.find("\"name\":\"AC.z\",\"value\":0.65460403,"), std::string::npos) << held.output.substr(0, 800);
 }
 
+// --rhythm drives the clavicle: SC is solved, not set, and setting it (or giving it as a motion's
+// column) is refused, naming the way to switch the rhythm off.
+TEST(CliInput, RhythmDrivesTheClavicle) {
+  const CliRun along = run("pose --rhythm --set GH.z=30 --json");
+  ASSERT_EQ(along.status, 0) << along.output;
+  EXPECT_EQ(along.output.find("\"name\":\"SC.z\",\"value\":5.99071438,"), std::string::npos) << "SC.z follows the rhythm";
+  const CliRun still = run("pose --set GH.z=30 --json");
+  ASSERT_EQ(still.status, 0) << still.output;
+  EXPECT_NE(still.output.find("\"name\":\"SC.z\",\"value\":5.99071438,"), std::string::npos) << still.output.substr(0, 800);
+  const CliRun set = run("pose --rhythm --set SC.z=10");
+  EXPECT_EQ(set.status, kInputError) << set.output;
+  EXPECT_NE(set.output.find("--set SC.z=10"), std::string::npos) << set.output;
+  EXPECT_NE(set.output.find("leave out --rhythm"), std::string::npos) << set.output;
+  const CliRun motion =
+      run("run --rhythm --motion " + kExamples + "arm_raise.mot --out " + (temp_dir() / "rhythm.sto").string());
+  EXPECT_EQ(motion.status, kInputError) << motion.output;
+  EXPECT_NE(motion.output.find("SC.z"), std::string::npos) << motion.output;
+  EXPECT_NE(motion.output.find("leave out --rhythm"), std::string::npos) << motion.output;
+  const CliRun both = run("pose --rhythm --scapular-rotation 5");
+  EXPECT_EQ(both.status, kInputError) << both.output;
+  EXPECT_NE(both.output.find("give one"), std::string::npos) << both.output;
+  const CliRun sweep = run("sweep --rhythm --coordinate GH.z --from 0 --to 60 --step 10 --method constrained --lines trapezius_upper");
+  EXPECT_EQ(sweep.status, 0) << sweep.output;
+}
+
 TEST(CliInput, OptionsThatWouldChangeNothingAreRefused) {
   struct Case {
     std::string args, field, says;

@@ -69,6 +69,12 @@ Motion motion_from_table(const Model& model, const Table& table, AngleUnit undec
   m.coordinates = map_columns(model, table, false, user);
   for (int k = 0; k < table.cols(); ++k) {
     const Coordinate& c = model.coordinates[m.coordinates[k]];
+    if (c.driver != CoordinateDriver::user && model.scapulothoracic.rhythm.clavicle &&
+        c.joint == model.scapulothoracic.clavicle_joint)
+      throw InputError(table.source, table.label_line, table.columns[k],
+                       "'" + c.name + "' is driven by the scapulohumeral rhythm, which moves the clavicle with the arm, "
+                       "not an input: remove the column, or switch the rhythm off (leave out --rhythm, or drop the "
+                       "model's scapulothoracic.rhythm.clavicle)");
     if (c.driver != CoordinateDriver::user)
       throw InputError(table.source, table.label_line, table.columns[k],
                        "'" + c.name + "' is solved by the scapulothoracic contact, not an input: remove the column");
