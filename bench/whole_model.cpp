@@ -11,12 +11,15 @@
 #include <benchmark/benchmark.h>
 
 #include "sinew/evaluate.hpp"
+#include "sinew/kinematics/rhythm.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 #include "sinew/model/load_model.hpp"
 
 namespace {
 
 // The default model, or (regression = 1) the same with the regression form of the rhythm, whose
-// scapula solve has three unknowns (models/default_arm.yaml gives its numbers).
+// scapula solve has three unknowns (models/default_arm.yaml gives its numbers), or (2) with the
+// rhythm that drives the clavicle too (`--rhythm`), whose girdle solve has six.
 void BM_WholeModel(benchmark::State& state) {
   sinew::Model model = sinew::load_default_model();
   if (state.range(0) == 1) {
@@ -26,6 +29,7 @@ void BM_WholeModel(benchmark::State& state) {
     model.scapulothoracic.rhythm.elevation = 0.396;
     model.scapulothoracic.rhythm.plane = -0.079;
   }
+  if (state.range(0) == 2) sinew::set_scapular_rhythm(model, sinew::default_regression_rhythm(model));
   sinew::Data data = sinew::make_data(model);
   const int uh = model.coordinate_index("UH"), ghz = model.coordinate_index("GH.z"),
             ghx = model.coordinate_index("GH.x"), ur = model.coordinate_index("UR");
@@ -52,9 +56,10 @@ void BM_WholeModel(benchmark::State& state) {
     k = (k + 1) % kFrames;
   }
   state.counters["lines"] = static_cast<double>(model.lines.size());
-  state.SetLabel(state.range(0) == 1 ? "regression rhythm" : "default");
+  const char* labels[] = {"default", "regression rhythm", "rhythm driving the clavicle"};
+  state.SetLabel(labels[state.range(0)]);
 }
-BENCHMARK(BM_WholeModel)->DenseRange(0, 1);
+BENCHMARK(BM_WholeModel)->DenseRange(0, 2);
 
 const char* const kOpenSimModels[] = {"arm26/arm26.osim", "mobl_arms/MOBL_ARMS_41.osim", "das3/das3_original.osim",
                                       "das4/das4_v4.osim"};
