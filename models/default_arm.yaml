@@ -159,6 +159,11 @@ scapulothoracic:
   # GH.z 50, against DAS3's AC.z range -22..20 deg), and past GH.z ~55 deg (Hz ~ 80 deg) no contact
   # pose exists; in the Delft model most of that rotation comes from the clavicle (its elevation,
   # retraction and axial rotation, DAS3 axclav.m). docs/conventions.md.
+  # The form that drives the clavicle too (`--rhythm`; docs/conventions.md, model file
+  # `clavicle: {protraction: {...}, elevation: {...}}`) imposes [dGB]'s clavicle protraction
+  # (-0.242 Hz + 0.120 Hy) and elevation (+0.123 Hz - 0.046 Hy) as well, from this model's rest,
+  # holds AC.z and solves SC and AC together; it is an option, not yet the default (SC would no
+  # longer be the user's).
   #  [dGB] de Groot & Brand (2001) A three-dimensional regression model of the shoulder rhythm.
   #        Clin Biomech 16:735-743 (10 subjects, 23 humerus positions); coefficients as coded in
   #        DAS3's estimate_shoulder_angles.m.
