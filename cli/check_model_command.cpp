@@ -27,7 +27,10 @@ void print_constraints(const Model& model) {
     std::printf("\nscapulothoracic contact: joint %s solved so that the %s's guide points TS and AI lie on the thorax "
                 "ellipsoid (semi-axes %.4g, %.4g, %.4g m)%s\n",
                 model.joints[st.joint].name.c_str(), model.bodies[st.scapula].name.c_str(), e.radii.x(), e.radii.y(),
-                e.radii.z(), st.rhythm.regression ? "; the scapulohumeral rhythm sets its lateral rotation" : "");
+                e.radii.z(),
+                st.rhythm.clavicle     ? "; the scapulohumeral rhythm sets its lateral rotation and drives the clavicle (SC solved too)"
+                : st.rhythm.regression ? "; the scapulohumeral rhythm sets its lateral rotation"
+                                       : "");
   }
   if (model.glenoid.enabled)
     std::printf("\nglenohumeral stability: the %s reaction inside a cone of half-angles %.2f deg (superior-inferior) "

@@ -5,6 +5,8 @@
 #include <cstddef>
 
 #include "sinew/evaluate.hpp"
+#include "sinew/kinematics/rhythm.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 #include "sinew/loads/joint_reactions.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/muscles/moment_arms.hpp"
@@ -73,6 +75,31 @@ TEST(Allocation, RegressionRhythmAllocatesNothing) {
   model.scapulothoracic.rhythm.offset = 0.5387591;  // rad (models/default_arm.yaml)
   model.scapulothoracic.rhythm.elevation = 0.396;
   model.scapulothoracic.rhythm.plane = -0.079;
+  Data data = make_data(model);
+  const int ghz = model.coordinate_index("GH.z"), ghx = model.coordinate_index("GH.x");
+  Eigen::MatrixXd constrained(model.coordinates.size(), model.lines.size());
+  evaluate(model, data);
+  counting = true;
+  allocations = 0;
+  for (int k = 0; k < 10; ++k) {
+    data.q[ghz] = 0.05 * k;
+    data.q[ghx] = 0.03 * k;
+    evaluate(model, data);
+    compute_constrained_moment_arms(model, data, constrained);
+  }
+  counting = false;
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(data.scapulothoracic.status, ScapulothoracicStatus::converged);
+#endif
+}
+
+// And along the rhythm that drives the clavicle (six equations, SC and AC solved).
+TEST(Allocation, ClavicleRhythmAllocatesNothing) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "ASan owns malloc; the count is taken in the plain build";
+#else
+  Model model = load_default_model();
+  set_scapular_rhythm(model, default_regression_rhythm(model));
   Data data = make_data(model);
   const int ghz = model.coordinate_index("GH.z"), ghx = model.coordinate_index("GH.x");
   Eigen::MatrixXd constrained(model.coordinates.size(), model.lines.size());

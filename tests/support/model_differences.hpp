@@ -137,6 +137,7 @@ inline std::string differences(const Model& a, const Model& b) {
                                     {&s.rhythm.scapula_protraction, &t.rhythm.scapula_protraction}};
   const char* term_names[3] = {"clavicle_protraction", "clavicle_elevation", "scapula_protraction"};
   for (int k = 0; k < 3; ++k) {
+    if (k == 2 && !s.rhythm.protraction && !t.rhythm.protraction) continue;  // unused, not written
     const std::string f = std::string("scapulothoracic.rhythm.") + term_names[k];
     d.same(terms[k][0]->offset, terms[k][1]->offset, f + ".offset");
     d.same(terms[k][0]->elevation, terms[k][1]->elevation, f + ".elevation");

@@ -43,7 +43,7 @@ inline Mat3 rotation_yzx(const Vec3& a) { return rotation_y(a[0]) * rotation_z(a
 // the cone apex of Hz has no derivative; it is taken as zero there.
 struct RhythmResidual {
   double value = 0.0;
-  Vec3 d_scapula = Vec3::Zero();
+  Vec3 d_scapula = Vec3::Zero();  // by the body's angular velocity (the scapula's, or regression_residual's body)
   Vec3 d_humerus = Vec3::Zero();
 };
 RhythmResidual rhythm_residual(const ScapularRhythm& rhythm, const Mat3& thorax_R_scapula, const Mat3& thorax_R_humerus);
