@@ -17,7 +17,7 @@
 
 namespace {
 
-// The default model, or (regression = 1) the same with the regression form of the rhythm, whose
+// The default model, or (first argument 1) the same with the regression form of the rhythm, whose
 // scapula solve has three unknowns (models/default_arm.yaml gives its numbers), or (2) with the
 // rhythm that drives the clavicle too (`--rhythm`), whose girdle solve has six.
 void BM_WholeModel(benchmark::State& state) {
@@ -47,19 +47,25 @@ void BM_WholeModel(benchmark::State& state) {
     motion[k][ur] = 40.0 * std::sin(3.0 * t) * kDeg;
   }
   int k = 0;
+  const bool kinematics_only = state.range(1) == 1;
   for (auto _ : state) {
     const Eigen::VectorXd& q = motion[k];
     for (int c = 0; c < q.size(); ++c)
       if (model.coordinates[c].driver == sinew::CoordinateDriver::user) data.q[c] = q[c];
-    sinew::evaluate(model, data);
+    if (kinematics_only)
+      sinew::evaluate_kinematics(model, data);
+    else
+      sinew::evaluate(model, data);
     benchmark::DoNotOptimize(data.max_torques.data());
     k = (k + 1) % kFrames;
   }
   state.counters["lines"] = static_cast<double>(model.lines.size());
   const char* labels[] = {"default", "regression rhythm", "rhythm driving the clavicle"};
-  state.SetLabel(labels[state.range(0)]);
+  state.SetLabel(std::string(labels[state.range(0)]) + (kinematics_only ? ", kinematics only" : ""));
 }
-BENCHMARK(BM_WholeModel)->DenseRange(0, 2);
+// Second argument 1: the kinematics alone (limits, couplings, girdle solve, bodies), to tell the
+// girdle solve's cost from the wrapping's.
+BENCHMARK(BM_WholeModel)->ArgsProduct({{0, 1, 2}, {0, 1}});
 
 const char* const kOpenSimModels[] = {"arm26/arm26.osim", "mobl_arms/MOBL_ARMS_41.osim", "das3/das3_original.osim",
                                       "das4/das4_v4.osim"};
