@@ -50,40 +50,42 @@ void place_body(const Model& model, Data& data, int body) {
   data.world_T_body[body] = world_T_reference * joint_transform(model, j, data.q.data()) * j.child_T_local.inverse();
 }
 
-void forward_kinematics(const Model& model, Data& data) {
+void place_body_and_motions(const Model& model, Data& data, int b) {
   const double* q = data.q.data();
-  for (int b = 0; b < static_cast<int>(model.bodies.size()); ++b) {
-    const Body& body = model.bodies[b];
-    if (body.parent < 0) {
-      data.world_T_body[b] = Transform{};  // the root (thorax) is the world frame
-      continue;
-    }
-    const Joint& j = model.joints[body.joint];
-    const Transform w = data.world_T_body[body.parent] * j.parent_T_reference;
-    data.world_T_reference[body.joint] = w;
-    for (int k = 0; k < j.coordinate_count; ++k) data.coordinate_motion[j.first_coordinate + k] = Twist{};
-    // Each coordinate moves the bodies distal to its joint: a rotation axis turns them about its
-    // world direction (the reference axes turned by the rotations before it) through the local
-    // frame's origin; a translation axis moves them along its reference-frame direction.
-    Transform m;
-    for (const JointAxis& a : j.axes) {
-      double rate = 0.0;
-      const double amount = axis_amount(model, a, q, &rate);
-      if (a.motion == JointAxis::Motion::rotation) {
-        if (a.coordinate >= 0) data.coordinate_motion[a.coordinate].angular += rate * (w.rotation * (m.rotation * a.axis));
-        m.rotation = m.rotation * axis_rotation(a.axis, amount);
-      } else {
-        if (a.coordinate >= 0) data.coordinate_motion[a.coordinate].linear += rate * (w.rotation * a.axis);
-        m.translation += amount * a.axis;
-      }
-    }
-    const Vec3 centre = w * m.translation;  // the local frame's origin, world
-    for (int k = 0; k < j.coordinate_count; ++k) {
-      Twist& t = data.coordinate_motion[j.first_coordinate + k];
-      t.linear += centre.cross(t.angular);
-    }
-    data.world_T_body[b] = w * m * j.child_T_local.inverse();
+  const Body& body = model.bodies[b];
+  if (body.parent < 0) {
+    data.world_T_body[b] = Transform{};  // the root (thorax) is the world frame
+    return;
   }
+  const Joint& j = model.joints[body.joint];
+  const Transform w = data.world_T_body[body.parent] * j.parent_T_reference;
+  data.world_T_reference[body.joint] = w;
+  for (int k = 0; k < j.coordinate_count; ++k) data.coordinate_motion[j.first_coordinate + k] = Twist{};
+  // Each coordinate moves the bodies distal to its joint: a rotation axis turns them about its
+  // world direction (the reference axes turned by the rotations before it) through the local
+  // frame's origin; a translation axis moves them along its reference-frame direction.
+  Transform m;
+  for (const JointAxis& a : j.axes) {
+    double rate = 0.0;
+    const double amount = axis_amount(model, a, q, &rate);
+    if (a.motion == JointAxis::Motion::rotation) {
+      if (a.coordinate >= 0) data.coordinate_motion[a.coordinate].angular += rate * (w.rotation * (m.rotation * a.axis));
+      m.rotation = m.rotation * axis_rotation(a.axis, amount);
+    } else {
+      if (a.coordinate >= 0) data.coordinate_motion[a.coordinate].linear += rate * (w.rotation * a.axis);
+      m.translation += amount * a.axis;
+    }
+  }
+  const Vec3 centre = w * m.translation;  // the local frame's origin, world
+  for (int k = 0; k < j.coordinate_count; ++k) {
+    Twist& t = data.coordinate_motion[j.first_coordinate + k];
+    t.linear += centre.cross(t.angular);
+  }
+  data.world_T_body[b] = w * m * j.child_T_local.inverse();
+}
+
+void forward_kinematics(const Model& model, Data& data) {
+  for (int b = 0; b < static_cast<int>(model.bodies.size()); ++b) place_body_and_motions(model, data, b);
 }
 
 }  // namespace sinew

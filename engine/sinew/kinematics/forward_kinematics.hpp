@@ -23,6 +23,10 @@ inline Vec3 joint_centre(const Model& model, const Data& data, int joint) {
   return data.world_T_body[j.child] * j.child_T_local.translation;
 }
 
+// One body's placement, its joint's reference frame and its joint's coordinates' motions, from
+// its parent's (which must be up to date).
+void place_body_and_motions(const Model& model, Data& data, int body);
+
 // Every body, every joint reference frame and every coordinate's motion, from data.q.
 void forward_kinematics(const Model& model, Data& data);
 

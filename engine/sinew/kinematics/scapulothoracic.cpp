@@ -124,14 +124,15 @@ int newton_with_rhythm(const Scapulothoracic& st, const Transform& w, const Tran
 }
 
 // Newton's method on the six equations of the rhythm that drives the clavicle, over the SC and
-// AC coordinates in data.q (from their values there); the bodies are placed by the model's own
-// forward kinematics at every iteration, whose coordinate motions give the Jacobian's columns.
-// Returns the iterations used, or -1 without convergence.
+// AC coordinates in data.q (from their values there); the bodies up to the humerus are placed by
+// the model's own forward kinematics at every iteration, whose coordinate motions give the
+// Jacobian's columns. Returns the iterations used, or -1 without convergence.
 int newton_with_clavicle(const Model& model, Data& data, GirdleEquations& eq) {
   using Matrix6d = Eigen::Matrix<double, GirdleEquations::kCount, GirdleEquations::kCount>;
   using Vector6d = Eigen::Matrix<double, GirdleEquations::kCount, 1>;
+  const int humerus = model.scapulothoracic.humerus;  // bodies are parent-first: its chain precedes it
   for (int it = 0; it <= kScapulothoracicMaxIterations; ++it) {
-    forward_kinematics(model, data);
+    for (int b = 0; b <= humerus; ++b) place_body_and_motions(model, data, b);
     girdle_equations(model, data, eq);
     double angles = 0.0;
     for (int e = 2; e < GirdleEquations::kCount; ++e) angles = std::max(angles, std::abs(eq.residual[e]));
