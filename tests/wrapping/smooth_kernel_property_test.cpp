@@ -311,13 +311,12 @@ void run_properties(bool torus, int cases) {
       ASSERT_LT((g_i + f_i).norm(), kGradientTolerance) << n;
     }
   }
-  // not_converged: an ellipsoid line entering on its wrong side where no stationary path on
-  // the permitted side was found (0.12% measured); a torus path whose tangent segment would
-  // cut another part of the tube even with two contacts, or which Newton's method does not
-  // find from the meridional and helical starts, or which is not a minimum (1.3% measured
-  // over these random lines, most of which cross the ring's plane at random; 5.1% before the
-  // helical starts; docs/wrapping.md): bounded.
-  EXPECT_LT(not_converged, torus ? cases * 2 / 100 : cases / 200);
+  // not_converged: none on an ellipsoid (a line on its wrong side goes round the far side); a
+  // torus path whose tangent segment would cut another part of the tube even with two
+  // contacts, or which Newton's method does not find from the meridional and helical starts,
+  // or which is not a minimum (1.3% measured over these random lines, most of which cross the
+  // ring's plane at random; 5.1% before the helical starts; docs/wrapping.md): bounded.
+  EXPECT_LT(not_converged, torus ? cases * 2 / 100 : 1);
   EXPECT_GT(counts.wrapped, cases / 10);
   EXPECT_GT(counts.minimality_checked, counts.wrapped / 3);
   EXPECT_GT(counts.gradient_checked, cases * 9 / 10);
@@ -509,6 +508,87 @@ TEST(WrapTorusProperties, WoundWarmStartIsNotKept) {
   std::printf("%d wound warm starts given\n", tried);
 }
 
+// Where a line enters an ellipsoid on the wrong side of its side, the permitted side is the
+// far one: the path goes round past the centre, opposite the line's own side (the closest
+// point of the line to the centre, in coordinates scaling the ellipsoid to the unit sphere).
+// Written out here from that definition: the middle of the sampled surface part, against the
+// line's closest point, along the line's own side.
+bool round_the_far_side(const Case& c, const Vec3& o, const Vec3& i, const WrapResult& w) {
+  const Vec3 r = c.ob.radii, oy = o.cwiseQuotient(r), d = i.cwiseQuotient(r) - oy;
+  const Vec3 closest = oy - (oy.dot(d) / d.squaredNorm()) * d;
+  std::vector<Vec3> pts;
+  sample_wrap(c.ob, w, 65, pts);
+  if (pts.size() != 65) return false;
+  return (pts[32].cwiseQuotient(r) - closest).dot(closest) < 0.0;
+}
+
+// Lines entering an ellipsoid on the wrong side of a side nearly square to the line's own
+// side (random configurations of the property cases, rounded). The geodesic round the far
+// side drifts sideways, so that its middle falls on the other side of the straight line by
+// the side's component across it; before the far side was recognised as the permitted one
+// by the line's own side, each returned not_converged (the search found no path it accepted).
+struct WrongSide {
+  Vec3 radii, side, o, i;
+};
+const WrongSide kWrongSide[] = {
+    {{1.054, 0.725, 1.389}, {-0.563, -0.561, -0.607}, {-2.993, -0.180, -1.000}, {1.070, 0.441, -0.634}},
+    {{1.069, 1.013, 1.430}, {0.982, 0.074, 0.175}, {-1.196, -0.187, 1.363}, {1.391, 1.241, -1.397}},
+    {{0.994, 1.260, 1.296}, {0.236, -0.897, -0.373}, {1.276, 1.326, -2.389}, {-1.669, -0.755, 0.484}},
+    {{1.237, 0.433, 1.076}, {-0.290, -0.586, -0.756}, {-1.194, -2.153, -0.792}, {-0.786, 1.052, 1.253}},
+};
+
+TEST(WrapEllipsoidProperties, LineOnTheWrongSideGoesRoundTheFarSide) {
+  Rng rng;
+  Counts counts;
+  int n = 0;
+  for (const WrongSide& k : kWrongSide) {
+    Case c;
+    c.ob.shape = ObstacleShape::ellipsoid;
+    c.ob.radii = k.radii;
+    c.ob.side = k.side.normalized();
+    const WrapResult w = c.eval(k.o, k.i);
+    ASSERT_EQ(w.status, WrapStatus::wrapped) << n;
+    EXPECT_TRUE(round_the_far_side(c, k.o, k.i, w)) << n;
+    // Contacts on the surface and tangent, the geodesic against the independent integrator,
+    // no penetration (stationary, not a minimum: held on its side by the rule).
+    check_wrapped(c, k.o, k.i, w, rng, counts, n);
+    if (::testing::Test::HasFatalFailure()) return;
+    // Gradient = −(unit-tension force): the path is stationary, warm-started as along a motion.
+    Vec3 g_o, g_i;
+    for (int a = 0; a < 3; ++a) {
+      const Vec3 e = Vec3::Unit(a) * kStep;
+      const WrapResult p = c.eval(k.o + e, k.i, &w), m = c.eval(k.o - e, k.i, &w), p2 = c.eval(k.o, k.i + e, &w),
+                       m2 = c.eval(k.o, k.i - e, &w);
+      for (const WrapResult* r : {&p, &m, &p2, &m2}) {
+        ASSERT_EQ(r->status, WrapStatus::wrapped) << n;
+        ASSERT_LT((r->entry - w.entry).norm(), 1e-3) << n;
+      }
+      g_o[a] = (p.length - m.length) / (2 * kStep);
+      g_i[a] = (p2.length - m2.length) / (2 * kStep);
+    }
+    EXPECT_LT((g_o + unit_or_zero(w.entry - k.o)).norm(), kGradientTolerance) << n;
+    EXPECT_LT((g_i + unit_or_zero(w.exit - k.i)).norm(), kGradientTolerance) << n;
+    // The shortest such path: no stationary path round the far side from 400 random starts on
+    // the permitted half is shorter.
+    const SmoothSurface s = c.surface();
+    int far_paths = 0;
+    for (int t = 0; t < 400; ++t) {
+      Vec3 start = rng.unit();
+      if (start.dot(c.ob.side) < 0.0) start = -start;
+      WrapResult r;
+      if (!solve_surface_wrap(s, k.o, k.i, start.cwiseProduct(k.radii), rng.uniform(0.1, 6.0) * k.radii.minCoeff(), r,
+                              false))
+        continue;
+      r.status = WrapStatus::wrapped;
+      if (!round_the_far_side(c, k.o, k.i, r)) continue;
+      ++far_paths;
+      EXPECT_GE(r.length, w.length - 1e-9) << n << " start " << t;
+    }
+    EXPECT_GT(far_paths, 10) << n;
+    ++n;
+  }
+}
+
 TEST(WrapSmoothProperties, WarmStartAgreesWithColdStart) {
   Rng rng;
   for (bool torus : {false, true})
@@ -565,15 +645,19 @@ TEST(WrapSmoothProperties, WarmStartsAlongAMotionAgreeWithColdStarts) {
 // one (wrap_path.cpp, call_kernel). That rests on the kernel being a pure function whose
 // cold search does not depend on the warm start: a call that fails with a warm start fails
 // without it, and every failing call returns the same result. Checked on random lines that
-// enter on the wrong side of an ellipsoid with a side (where the kernel can fail).
-TEST(WrapSmoothProperties, FailingEllipsoidCallsDoNotDependOnTheWarmStart) {
+// enter on the wrong side of an ellipsoid with a side, where the kernel used to fail (one in
+// 300, before the far side was recognised as the permitted one) and now must not: every such
+// line wraps round its side or round the far side, cold and from nearby paths.
+TEST(WrapSmoothProperties, WrongSideEllipsoidCallsConvergeWhateverTheWarmStart) {
   Rng rng;
-  int failed_cold = 0, failed_warm = 0;
-  // About one such line in 300 fails (measured): 20 000 reach 30 failures, under the sanitizers
-  // too, where kRandomCases is a tenth.
-  for (int n = 0; n < 20000 && failed_cold < 30; ++n) {
-    const Vec3 radii(rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5));
-    const Vec3 side = rng.unit();
+  int failed_cold = 0, failed_warm = 0, wrong_side = 0, far_side = 0;
+  for (int n = 0; n < 20000; ++n) {
+    Case c;
+    c.ob.shape = ObstacleShape::ellipsoid;
+    c.ob.radii = Vec3(rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5));
+    c.ob.side = rng.unit();
+    const Vec3& radii = c.ob.radii;
+    const Vec3& side = c.ob.side;
     Vec3 o, i;
     do o = rng.in_box(3.0); while (ellipsoid_clearance(radii, o) < 0.01);
     do i = rng.in_box(3.0); while (ellipsoid_clearance(radii, i) < 0.01);
@@ -584,11 +668,19 @@ TEST(WrapSmoothProperties, FailingEllipsoidCallsDoNotDependOnTheWarmStart) {
       const WrapResult unused = straight_wrap(o, i, WrapStatus::straight);  // a warm start it does not use
       ASSERT_TRUE(same_result(wrap_ellipsoid(o, i, radii, side, &unused), cold)) << n;
     }
+    // The line's own side (written out here): the closest point of the line to the centre in
+    // coordinates scaling the ellipsoid to the unit sphere, against the side there.
+    const Vec3 oy = o.cwiseQuotient(radii), d = i.cwiseQuotient(radii) - oy;
+    const Vec3 closest = oy - (oy.dot(d) / d.squaredNorm()) * d;
+    if (cold.wrapped() && closest.dot(side.cwiseQuotient(radii)) < 0.0) {
+      ++wrong_side;
+      far_side += round_the_far_side(c, o, i, cold);
+    }
     // Warm starts it does use: the wrapped paths of nearby lines. Where the call fails from
     // one, the cold call fails too, with the same result.
-    for (int k = 0; k < (cold.status == WrapStatus::not_converged ? 4 : 1); ++k) {
-      const Vec3 d = rng.unit() * rng.uniform(0.01, 0.5);
-      const WrapResult nearby = wrap_ellipsoid(o + d, i, radii, side);
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 dn = rng.unit() * rng.uniform(0.01, 0.5);
+      const WrapResult nearby = wrap_ellipsoid(o + dn, i, radii, side);
       if (!nearby.wrapped()) continue;
       const WrapResult warm = wrap_ellipsoid(o, i, radii, side, &nearby);
       if (warm.status != WrapStatus::not_converged) continue;
@@ -596,9 +688,12 @@ TEST(WrapSmoothProperties, FailingEllipsoidCallsDoNotDependOnTheWarmStart) {
       ASSERT_TRUE(same_result(warm, cold)) << n << " " << k;
     }
   }
-  EXPECT_GE(failed_cold, 20);
-  EXPECT_GE(failed_warm, 10);
-  std::printf("%d failing cold ellipsoid calls, %d failing from a warm start they use (each as the cold call)\n", failed_cold, failed_warm);
+  EXPECT_EQ(failed_cold, 0);
+  EXPECT_EQ(failed_warm, 0);
+  EXPECT_GT(far_side, 50);
+  std::printf("%d wrapped lines on the wrong side, %d of them round the far side; %d failing cold calls, %d failing "
+              "from a warm start they use\n",
+              wrong_side, far_side, failed_cold, failed_warm);
 }
 
 TEST(WrapSmoothProperties, EndpointsInsideNeverProduceNaN) {

@@ -113,20 +113,31 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
   // the line's own side above, so a line on the permitted side keeps its natural path.
   const Vec3 side_across = side_y - side_y.dot(along) * along;
 
-  WrapResult best, fallback;
-  bool found = false, fallback_found = false;
+  WrapResult best, fallback, far;
+  bool found = false, fallback_found = false, far_found = false;
   auto consider = [&](const Vec3& entry, double length, const GeodesicShot* previous = nullptr) {
     WrapResult w;
     Vec3 middle;
     // A line on the wrong side is held round the permitted side by the rule: that path is
     // stationary but need not be a minimum (it would slide off sideways without the rule).
     if (!solve_surface_wrap(surface, o, i, entry, length, w, !wrong_side, &middle, previous)) return;
-    if (has_side && (middle.cwiseQuotient(radii) - line_closest).dot(side_across) < 0.0) {
+    const Vec3 offset = middle.cwiseQuotient(radii) - line_closest;
+    if (has_side && offset.dot(side_across) < 0.0) {
       // On the other side. A line on the permitted side keeps its own path even when the
       // path's middle falls just across (the side nearly along the line): kept as a fallback.
       if (!wrong_side && (!fallback_found || w.length < fallback.length)) {
         fallback = w;
         fallback_found = true;
+      }
+      // A line on the wrong side goes round the far side, past the centre from the line, as
+      // the cylinder's turns the other way (wrap_kernels.cpp): its path's middle lies beyond
+      // the centre, opposite the line's own side. With the side nearly square to that (along
+      // the line's sideways direction) the geodesic's sideways drift can put the middle on
+      // the other side of the line by the test above, though the path goes round the far
+      // side: kept, the shortest, for when no path meets that test.
+      if (wrong_side && offset.dot(toward) < 0.0 && (!far_found || w.length < far.length)) {
+        far = w;
+        far_found = true;
       }
       return;
     }
@@ -139,6 +150,12 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
   // in a local minimum stays in it); it is used alone while it converges to a local minimum
   // on the permitted side, else the cold starts are tried.
   if (warm != nullptr && warm->wrapped() && warm->surface_length > 0.0) consider(warm->entry, warm->surface_length, &warm->shot);
+  // A warm start round the far side continues (the previous posture's path, found by the
+  // cold search below when nothing met the side test).
+  if (!found && far_found) {
+    best = far;
+    found = true;
+  }
   if (!found) {
     // Cold: the planes through the line at kSweepPlanes angles about it, from the plane
     // through the centre on the near side (the far side when the line is on the wrong side).
@@ -181,6 +198,10 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
       const PlanarPath p = planar_path(radii, o, i, oy, iy, along, toward_at(2.0 * std::numbers::pi * k / kSweepPlanes));
       consider(p.entry, p.surface_length);
     }
+  }
+  if (!found && far_found) {
+    best = far;
+    found = true;
   }
   if (!found && fallback_found) {
     best = fallback;
