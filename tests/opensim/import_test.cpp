@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include "sinew/error.hpp"
@@ -302,6 +303,8 @@ double segment_clearance(const PlacedObstacle& ob, const Vec3& a, const Vec3& b)
 struct Census {
   long evaluations = 0, nan = 0, exceptions = 0, not_converged = 0, kernel_not_converged = 0, side_rules_relaxed = 0;
   long through_unreported = 0, through_reported = 0, surface_in_neighbour = 0;
+  // Where not_converged comes from: per line, and per obstacle whose kernel returned it.
+  std::map<std::string, long> line_not_converged, obstacle_not_converged;
 };
 
 // How deep line l's free segments go into the obstacles that act on them: each obstacle of a
@@ -375,7 +378,12 @@ Census census(const Model& model, int postures) {
       c.nan += !std::isfinite(st.length) || !data.moment_arms.col(l).allFinite();
       c.not_converged += st.status == LineStatus::not_converged;
       c.side_rules_relaxed += st.status == LineStatus::side_rules_relaxed;
-      for (const ObstacleWrap& ow : st.obstacles) c.kernel_not_converged += ow.result.status == WrapStatus::not_converged;
+      if (st.status == LineStatus::not_converged) ++c.line_not_converged[model.lines[l].name];
+      for (const ObstacleWrap& ow : st.obstacles)
+        if (ow.result.status == WrapStatus::not_converged) {
+          ++c.kernel_not_converged;
+          ++c.obstacle_not_converged[model.obstacles[ow.obstacle].name];
+        }
       double segment_depth, surface_depth;
       line_depths(model, data, static_cast<int>(l), segment_depth, surface_depth);
       // A line whose status says so (beyond a cylinder's end, an end point inside an obstacle,
@@ -412,6 +420,12 @@ TEST(OsimImport, RandomPosturesCensus) {
                 "parts inside a neighbouring obstacle\n",
                 name, postures, c.evaluations, c.nan, c.exceptions, c.not_converged, c.kernel_not_converged,
                 c.side_rules_relaxed, c.through_unreported, c.through_reported, c.surface_in_neighbour);
+    for (const auto& [what, counts] : {std::pair{"lines", &c.line_not_converged}, std::pair{"obstacle kernels", &c.obstacle_not_converged}}) {
+      if (counts->empty()) continue;
+      std::printf("  not_converged by %s:", what);
+      for (const auto& [n, count] : *counts) std::printf(" %s %ld", n.c_str(), count);
+      std::printf("\n");
+    }
     EXPECT_EQ(c.exceptions, 0) << name;
     EXPECT_EQ(c.nan, 0) << name;
     EXPECT_EQ(c.through_unreported, 0) << name;
