@@ -150,9 +150,12 @@ WrapResult wrap_ellipsoid(const Vec3& o, const Vec3& i, const Vec3& radii, const
   // in a local minimum stays in it); it is used alone while it converges to a local minimum
   // on the permitted side, else the cold starts are tried.
   if (warm != nullptr && warm->wrapped() && warm->surface_length > 0.0) consider(warm->entry, warm->surface_length, &warm->shot);
-  // A warm start round the far side continues (the previous posture's path, found by the
-  // cold search below when nothing met the side test).
-  if (!found && far_found) {
+  // A warm start round the far side continues along a smooth motion (the previous posture's
+  // path, found by the cold search below when nothing met the side test), i.e. when Newton's
+  // method started from its extension (surface_geodesic.cpp, kExtensionLimit). From a distant
+  // posture the warm start can lead to any stationary path, one winding round the ellipsoid
+  // too, where the cold search finds the shortest.
+  if (!found && far_found && far.shot.extension_step > 0.0) {
     best = far;
     found = true;
   }
