@@ -508,6 +508,56 @@ TEST(WrapTorusProperties, WoundWarmStartIsNotKept) {
   std::printf("%d wound warm starts given\n", tried);
 }
 
+// The same line over frames 851–859 of that motion, where its path changes from one contact to
+// two: from frame 854 the one-contact minimum's segment to I cuts the tube's lip (at 854 by
+// 1.3e-3 of the tube radius), and the second contact starts short (~0.003 of the radius). Before
+// the second contact was started where that segment cuts deepest, frames 853–857 were
+// not_converged. Every frame wraps, cold and warm-started from the frame before, with the
+// checks of check_wrapped, and the length moves no more than the end points (a shortest path
+// is 1-Lipschitz in them), so the change of contacts is continuous.
+const ThroughTheHole kEdcrChange[] = {
+    {{-0x1.a4c0bc17eda28p-9, -0x1.e21be9ee67a65p-7, -0x1.f65a3450cd034p-6}, {-0x1.a4b3f740a65p-11, 0x1.e4dcddaa87f68p-7, 0x1.d0c7dd9120221p-5}},
+    {{-0x1.a0a4f25e93edp-9, -0x1.dcb88a0d0b95ep-7, -0x1.f580b44eb17f8p-6}, {-0x1.d528e947a42ap-11, 0x1.e3aa31cbede39p-7, 0x1.d0e33efc46d9p-5}},
+    {{-0x1.9c887527ff49p-9, -0x1.d74d69828142p-7, -0x1.f4a0e157aec26p-6}, {-0x1.0342909a849dp-10, 0x1.e26c68326367p-7, 0x1.d0ff956652c4fp-5}},
+    {{-0x1.986b96855571cp-9, -0x1.d1daf21ab90edp-7, -0x1.f3baafa9d368ep-6}, {-0x1.1c5db416534fp-10, 0x1.e124270902decp-7, 0x1.d11cc4bc9a4f6p-5}},
+    {{-0x1.944ea8c721b54p-9, -0x1.cc618ea0c32b7p-7, -0x1.f2ce149f45cedp-6}, {-0x1.35df43349dc9p-10, 0x1.dfd2157890775p-7, 0x1.d13ab131e2e0bp-5}},
+    {{-0x1.9031fe767aae8p-9, -0x1.c6e1aaccfab86p-7, -0x1.f1db06b54d2fcp-6}, {-0x1.4fc0a32456fbp-10, 0x1.de76db8f239f8p-7, 0x1.d1593f489962fp-5}},
+    {{-0x1.8c15ea4ddfcap-9, -0x1.c15bb332d05e8p-7, -0x1.f0e17d930946cp-6}, {-0x1.69fb3ba79eb5p-10, 0x1.dd132226af016p-7, 0x1.d17853dc90571p-5}},
+    {{-0x1.87fabf31d02cp-9, -0x1.bbd0152e221dcp-7, -0x1.efe1720fd7a6fp-6}, {-0x1.8488788ffde1p-10, 0x1.dba792ca6d161p-7, 0x1.d197d42c3c76cp-5}},
+    {{-0x1.83e0d028c354p-9, -0x1.b63f3ed04a0a9p-7, -0x1.eedade396be9cp-6}, {-0x1.9f61cb34214bp-10, 0x1.da34d79b2c405p-7, 0x1.d1b7a5e163cc2p-5}},
+};
+
+TEST(WrapTorusProperties, FatTorusChangesFromOneContactToTwoContinuously) {
+  Case c;
+  c.ob.shape = ObstacleShape::torus;
+  c.ob.ring_radius = 0.011 * kEdcrScale;
+  c.ob.radius = 0.0105 * kEdcrScale;
+  Rng rng;
+  Counts counts;
+  int one = 0, two = 0;
+  WrapResult previous;
+  Vec3 previous_o, previous_i;
+  for (int n = 0; n < static_cast<int>(std::size(kEdcrChange)); ++n) {
+    const Vec3 o = kEdcrScale * kEdcrChange[n].o, i = kEdcrScale * kEdcrChange[n].i;
+    const WrapResult cold = c.eval(o, i);
+    ASSERT_EQ(cold.status, WrapStatus::wrapped) << n;
+    check_wrapped(c, o, i, cold, rng, counts, n);
+    if (::testing::Test::HasFatalFailure()) return;
+    ++(cold.first_surface_length > 0.0 ? two : one);
+    if (n > 0) {
+      const WrapResult warm = c.eval(o, i, &previous);
+      ASSERT_EQ(warm.status, WrapStatus::wrapped) << n;
+      EXPECT_NEAR(warm.length, cold.length, kGeodesicTolerance * c.ob.radius) << n;
+      EXPECT_LE(std::abs(cold.length - previous.length), (o - previous_o).norm() + (i - previous_i).norm() + 1e-12) << n;
+    }
+    previous = cold;
+    previous_o = o;
+    previous_i = i;
+  }
+  EXPECT_GT(one, 0);
+  EXPECT_GT(two, 0);
+}
+
 // Where a line enters an ellipsoid on the wrong side of its side, the permitted side is the
 // far one: the path goes round past the centre, opposite the line's own side (the closest
 // point of the line to the centre, in coordinates scaling the ellipsoid to the unit sphere).

@@ -23,7 +23,10 @@ namespace {
 // in (0, 1). Those are bracketed between the roots of the quadratic Q'' (where Q' is
 // monotone) and found by bisection; g is then evaluated there. Exact where sampling the
 // segment missed narrow dips (a line grazing the hole of a fat torus).
-bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube, double depth = 0.0) {
+// `deepest_at`, if given, receives the segment parameter t of the deepest such point (of the
+// local minima of g inside and the ends), where the segment cuts furthest into the tube.
+bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube, double depth = 0.0,
+                          double* deepest_at = nullptr) {
   const Vec3 d = i - o;
   const double A = d.squaredNorm(), B = 2.0 * o.dot(d), C = o.squaredNorm() + ring * ring - tube * tube;
   const double a = d.x() * d.x() + d.y() * d.y(), b = 2.0 * (o.x() * d.x() + o.y() * d.y());
@@ -49,6 +52,7 @@ bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube
       if (t > 0.0 && t < 1.0) cuts[n++] = t;
   }
   cuts[n] = 1.0;
+  double least = INFINITY, least_t = 0.0;  // the deepest point found
   for (int k = 0; k < n; ++k) {
     double lo = cuts[k], hi = cuts[k + 1];
     double slo = slope(lo), shi = slope(hi);
@@ -57,15 +61,31 @@ bool segment_enters_torus(const Vec3& o, const Vec3& i, double ring, double tube
       const double mid = 0.5 * (lo + hi);
       (slope(mid) < 0.0 ? lo : hi) = mid;
     }
-    if (g(0.5 * (lo + hi)) < -depth) return true;
+    const double t = 0.5 * (lo + hi), at = g(t);
+    if (deepest_at == nullptr && at < -depth) return true;
+    if (at < least) {
+      least = at;
+      least_t = t;
+    }
   }
   // The ends themselves (outside for the kernels' callers, but not assumed).
-  return g(0.0) < -depth || g(1.0) < -depth;
+  for (double t : {0.0, 1.0})
+    if (const double at = g(t); at < least) {
+      least = at;
+      least_t = t;
+    }
+  if (deepest_at != nullptr) *deepest_at = least_t;
+  return least < -depth;
 }
 
 // A tangent segment touches the tube at its contact end (g = 0 there, to rounding); one that
 // cuts the tube by more than this (m², relative to r²) meets another part of the torus.
 constexpr double kSecondContactDepth = 1e-9;
+
+// Length (per m of tube radius) of the start of a second contact where a segment just cuts the
+// tube: MoBL-ARMS's EDCR through the change from one contact to two has 0.003–0.025 (frames
+// 854–857 of the peer benchmark's motion); Newton's method converges from 0.01–0.3.
+constexpr double kShortContact = 0.05;
 
 // Azimuth turns (rad) of the further meridional starts, tried in order when the first fails.
 constexpr double kStartTurns[] = {0.4, -0.4, 0.8, -0.8, 1.2, -1.2};
@@ -396,10 +416,19 @@ WrapResult wrap_torus(const Vec3& o, const Vec3& i, double ring, double tube, co
     const Vec3& from = cut_at_exit ? cut.exit : o;
     const Vec3& to = cut_at_exit ? i : cut.entry;
     const Vec3& near = cut_at_exit ? cut.exit : cut.entry;
+    auto settle_from = [&](const Vec3& start, double start_length) {
+      if (!solve_surface_wrap(surface, from, to, start, start_length, other, true, &other_middle)) return false;
+      return cut_at_exit ? settle_contacts(surface, o, i, cut, other, cut_middle, other_middle, w)
+                         : settle_contacts(surface, o, i, other, cut, other_middle, cut_middle, w);
+    };
     meridional_wrap(from, to, std::atan2(near.y(), near.x()), entry, length);
-    if (!solve_surface_wrap(surface, from, to, entry, length, other, true, &other_middle)) return false;
-    return cut_at_exit ? settle_contacts(surface, o, i, cut, other, cut_middle, other_middle, w)
-                       : settle_contacts(surface, o, i, other, cut, other_middle, cut_middle, w);
+    if (settle_from(entry, length)) return true;
+    // Where the segment only just cuts the tube (the path changing from one contact to two)
+    // the second contact is short and lies where the segment cuts deepest, far from the
+    // meridional wrap's: started there, with a short geodesic.
+    double at = 0.0;
+    segment_enters_torus(from, to, ring, tube, depth, &at);
+    return settle_from(surface.project(from + at * (to - from)), kShortContact * tube);
   };
   if (!found && have_cut) found = settle_cut();
   // Last, the paths that turn about the axis as they pass through the hole of a fat torus
