@@ -63,6 +63,30 @@ TEST(Allocation, JointReactionsAllocateNothing) {
 #endif
 }
 
+// Along a raise (GH.z and GH.x stepped together), evaluation and the constrained moment arms
+// allocate nothing once the workspace is made.
+void expect_raise_allocates_nothing(const Model& model) {
+#ifndef __SANITIZE_ADDRESS__
+  Data data = make_data(model);
+  const int ghz = model.coordinate_index("GH.z"), ghx = model.coordinate_index("GH.x");
+  Eigen::MatrixXd constrained(model.coordinates.size(), model.lines.size());
+  evaluate(model, data);
+  counting = true;
+  allocations = 0;
+  for (int k = 0; k < 10; ++k) {
+    data.q[ghz] = 0.05 * k;
+    data.q[ghx] = 0.03 * k;
+    evaluate(model, data);
+    compute_constrained_moment_arms(model, data, constrained);
+  }
+  counting = false;
+  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(data.scapulothoracic.status, ScapulothoracicStatus::converged);
+#else
+  (void)model;
+#endif
+}
+
 // The scapula solve and the constrained moment arms along the regression form of the rhythm
 // (three equations, kinematics/rhythm.hpp) allocate nothing either.
 TEST(Allocation, RegressionRhythmAllocatesNothing) {
@@ -75,21 +99,7 @@ TEST(Allocation, RegressionRhythmAllocatesNothing) {
   model.scapulothoracic.rhythm.offset = 0.5387591;  // rad (models/default_arm.yaml)
   model.scapulothoracic.rhythm.elevation = 0.396;
   model.scapulothoracic.rhythm.plane = -0.079;
-  Data data = make_data(model);
-  const int ghz = model.coordinate_index("GH.z"), ghx = model.coordinate_index("GH.x");
-  Eigen::MatrixXd constrained(model.coordinates.size(), model.lines.size());
-  evaluate(model, data);
-  counting = true;
-  allocations = 0;
-  for (int k = 0; k < 10; ++k) {
-    data.q[ghz] = 0.05 * k;
-    data.q[ghx] = 0.03 * k;
-    evaluate(model, data);
-    compute_constrained_moment_arms(model, data, constrained);
-  }
-  counting = false;
-  EXPECT_EQ(allocations, 0);
-  EXPECT_EQ(data.scapulothoracic.status, ScapulothoracicStatus::converged);
+  expect_raise_allocates_nothing(model);
 #endif
 }
 
@@ -100,21 +110,7 @@ TEST(Allocation, ClavicleRhythmAllocatesNothing) {
 #else
   Model model = load_default_model();
   set_scapular_rhythm(model, default_regression_rhythm(model));
-  Data data = make_data(model);
-  const int ghz = model.coordinate_index("GH.z"), ghx = model.coordinate_index("GH.x");
-  Eigen::MatrixXd constrained(model.coordinates.size(), model.lines.size());
-  evaluate(model, data);
-  counting = true;
-  allocations = 0;
-  for (int k = 0; k < 10; ++k) {
-    data.q[ghz] = 0.05 * k;
-    data.q[ghx] = 0.03 * k;
-    evaluate(model, data);
-    compute_constrained_moment_arms(model, data, constrained);
-  }
-  counting = false;
-  EXPECT_EQ(allocations, 0);
-  EXPECT_EQ(data.scapulothoracic.status, ScapulothoracicStatus::converged);
+  expect_raise_allocates_nothing(model);
 #endif
 }
 

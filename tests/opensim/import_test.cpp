@@ -431,8 +431,8 @@ TEST(OsimImport, RandomPosturesCensus) {
     EXPECT_EQ(c.through_unreported, 0) << name;
     // Measured rates over 10 000 postures (docs/opensim.md), bounded here with a quarter more.
     const std::string model_name = name;
-    const double rate = model_name == "mobl_arms/MOBL_ARMS_41.osim" ? 0.0068
-                        : model_name == "das4/das4_v4.osim"         ? 0.0012
+    const double rate = model_name == "mobl_arms/MOBL_ARMS_41.osim" ? 0.00078
+                        : model_name == "das4/das4_v4.osim"         ? 0.00061
                         : model_name == "das3/das3_original.osim"   ? 2e-6
                                                                     : 0.0;
     // (plus four standard deviations of a Poisson count, for the smaller sanitizer sample)

@@ -38,28 +38,36 @@ Transform joint_transform(const Model& model, const Joint& joint, const double* 
   return m;
 }
 
-void place_body(const Model& model, Data& data, int body) {
+namespace {
+
+// Places the root (thorax) at the world frame and returns null, or places the reference frame of
+// the body's joint (in data.world_T_reference) and returns it.
+const Transform* place_reference(const Model& model, Data& data, int body) {
   const Body& b = model.bodies[body];
   if (b.parent < 0) {
-    data.world_T_body[body] = Transform{};  // the root (thorax) is the world frame
-    return;
+    data.world_T_body[body] = Transform{};
+    return nullptr;
   }
-  const Joint& j = model.joints[b.joint];
-  const Transform world_T_reference = data.world_T_body[b.parent] * j.parent_T_reference;
-  data.world_T_reference[b.joint] = world_T_reference;
-  data.world_T_body[body] = world_T_reference * joint_transform(model, j, data.q.data()) * j.child_T_local.inverse();
+  Transform& w = data.world_T_reference[b.joint];
+  w = data.world_T_body[b.parent] * model.joints[b.joint].parent_T_reference;
+  return &w;
+}
+
+}  // namespace
+
+void place_body(const Model& model, Data& data, int body) {
+  const Transform* w = place_reference(model, data, body);
+  if (w == nullptr) return;
+  const Joint& j = model.joints[model.bodies[body].joint];
+  data.world_T_body[body] = *w * joint_transform(model, j, data.q.data()) * j.child_T_local.inverse();
 }
 
 void place_body_and_motions(const Model& model, Data& data, int b) {
   const double* q = data.q.data();
-  const Body& body = model.bodies[b];
-  if (body.parent < 0) {
-    data.world_T_body[b] = Transform{};  // the root (thorax) is the world frame
-    return;
-  }
-  const Joint& j = model.joints[body.joint];
-  const Transform w = data.world_T_body[body.parent] * j.parent_T_reference;
-  data.world_T_reference[body.joint] = w;
+  const Transform* reference = place_reference(model, data, b);
+  if (reference == nullptr) return;
+  const Transform& w = *reference;
+  const Joint& j = model.joints[model.bodies[b].joint];
   for (int k = 0; k < j.coordinate_count; ++k) data.coordinate_motion[j.first_coordinate + k] = Twist{};
   // Each coordinate moves the bodies distal to its joint: a rotation axis turns them about its
   // world direction (the reference axes turned by the rotations before it) through the local
