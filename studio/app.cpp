@@ -50,6 +50,7 @@ struct App {
   explicit App(Document doc) : editor(std::move(doc)) {}
   Editor editor;
   Camera camera, home;
+  double facing = 0.0;  // the model's facing_yaw (scene.hpp), set on the first frame
   Interaction interaction;
   PanelState panels;
   Scene scene;
@@ -81,7 +82,7 @@ struct App {
   Viewport viewport() const { return scene_viewport(width, height, show_panels, playback.loaded()); }
   // A preset view of the whole model as it stands now.
   void preset(PresetView v) {
-    camera.set_preset(v);
+    camera.set_preset(v, facing);
     camera = framed(camera, framing_points(scene, &bones), viewport());
   }
   void note(const std::string& message, bool error) {
@@ -618,7 +619,8 @@ int run_app(const AppOptions& o) {
       app.scene_view_version = doc.view_version;
     }
     if (frame == 0) {
-      app.home = home_camera(framing_points(app.scene, &app.bones), app.viewport());
+      app.facing = facing_yaw(doc);
+      app.home = home_camera(framing_points(app.scene, &app.bones), app.viewport(), app.facing);
       app.camera = scenario_camera.distance > 0 ? scenario_camera : app.home;
     }
     if (app.panels.reset_view) app.camera = app.home, app.panels.reset_view = false;
@@ -645,7 +647,7 @@ int run_app(const AppOptions& o) {
       draw_view_legend(doc, app.scene, app.panels, app.viewport());
       draw_selection(doc, app.panels, app.viewport());
     }
-    draw_orientation(app.camera, app.viewport());
+    draw_orientation(app.camera, app.viewport(), app.facing);
     if (!ImGui::GetIO().WantCaptureMouse) draw_hover(doc, app.scene, app.panels);
     ImGui::Render();
     auto t_draw = std::chrono::steady_clock::now();

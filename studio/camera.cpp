@@ -111,13 +111,15 @@ Camera framed(const Camera& orientation, const std::vector<Eigen::Vector3d>& poi
   return c;
 }
 
-void Camera::set_preset(PresetView v) {
+void Camera::set_preset(PresetView v, double facing) {
+  // The eye lies along (sin yaw, ·, −cos yaw): yaw −facing is the model's front.
   switch (v) {
     case PresetView::front: yaw = 0; pitch = 0; break;
     case PresetView::side: yaw = kPi / 2; pitch = 0; break;   // the right arm's lateral side
     case PresetView::top: yaw = 0; pitch = kMaxPitch; break;
     case PresetView::back: yaw = kPi; pitch = 0; break;
   }
+  yaw -= facing;
 }
 
 }  // namespace sinew::studio

@@ -36,7 +36,8 @@ struct Camera {
   void rotate(double dx, double dy);
   void zoom(double factor);                           // distance *= factor
   void pan(double dx, double dy, const Viewport& vp);
-  void set_preset(PresetView v);
+  // `facing`: the model's facing_yaw (scene.hpp), 0 for sinew's axes.
+  void set_preset(PresetView v, double facing = 0.0);
 };
 
 // The camera looking as `orientation` does (its yaw, pitch, field of view), placed so that every
@@ -50,9 +51,9 @@ Camera framed(const Camera& orientation, const std::vector<Eigen::Vector3d>& poi
 // The start view: the whole model upright, from the front and a little to the right (the
 // arm's side) and above, framed.
 inline constexpr double kHomeYaw = 0.45, kHomePitch = 0.15;  // rad
-inline Camera home_camera(const std::vector<Eigen::Vector3d>& points, const Viewport& vp) {
+inline Camera home_camera(const std::vector<Eigen::Vector3d>& points, const Viewport& vp, double facing = 0.0) {
   Camera c;
-  c.yaw = kHomeYaw;
+  c.yaw = kHomeYaw - facing;
   c.pitch = kHomePitch;
   return framed(c, points, vp);
 }

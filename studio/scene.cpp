@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "joint_loads.hpp"
+#include "sinew/io/ascii.hpp"
 
 namespace sinew::studio {
 
@@ -288,6 +289,20 @@ std::vector<Eigen::Vector3d> framing_points(const Scene& s, const BoneMeshSet* b
   for (std::size_t k = 0; k + 2 < s.tubes.vertices.size(); k += kTubeVertexFloats)
     out.emplace_back(s.tubes.vertices[k], s.tubes.vertices[k + 1], s.tubes.vertices[k + 2]);
   return out;
+}
+
+double facing_yaw(const Document& doc) {
+  constexpr double kPi = 3.14159265358979323846;
+  const Model& model = doc.model;
+  int humerus = model.scapulothoracic.enabled ? model.scapulothoracic.humerus : -1;
+  for (int b = 0; humerus < 0 && b < static_cast<int>(model.bodies.size()); ++b)
+    if (ascii_lower(model.bodies[b].name).find("humerus") != std::string::npos) humerus = b;
+  if (humerus < 0) return 0.0;
+  const Vec3 d = doc.data.world_T_body[humerus].translation - doc.data.world_T_body[0].translation;
+  if (std::max(std::abs(d.x()), std::abs(d.z())) < 1e-6) return 0.0;  // no horizontal offset: keep sinew's
+  // yaw_about_y(θ) x = (cos θ, 0, −sin θ).
+  if (std::abs(d.x()) >= std::abs(d.z())) return d.x() > 0 ? 0.0 : kPi;
+  return d.z() > 0 ? -kPi / 2 : kPi / 2;
 }
 
 }  // namespace sinew::studio

@@ -99,6 +99,15 @@ Scene build_scene(const Document& doc, const SceneOptions& options = {});
 // scene was built with), points on every shaded shape's surface, and the tubes' vertices.
 std::vector<Eigen::Vector3d> framing_points(const Scene& scene, const BoneMeshSet* bones);
 
+// Which way the model faces: the yaw (rad, about world y) that turns sinew's axes (x lateral,
+// y up, z posterior: yaw_about_y(θ) x is the model's lateral, of a right arm) onto the model's,
+// for the preset views and the orientation key. Models differ: sinew's and DAS3/DAS4's
+// thorax frames are x lateral, z posterior; OpenSim's convention (arm26) is x anterior, z
+// right; MoBL-ARMS turns its thorax a quarter turn about y. Read from the posture: the lateral
+// direction is the horizontal part of root → humerus (st.humerus, or the body named so),
+// snapped to the nearest of ±x, ±z; 0 where the model has no humerus.
+double facing_yaw(const Document& doc);
+
 // The points a line is drawn through, origin to insertion, along its wrapped path.
 void line_path(const Model& model, const Data& data, int line, std::vector<Vec3>& out);
 

@@ -497,16 +497,18 @@ void draw_selection(const Document& doc, PanelState& st, const Viewport& view) {
   if (!open) st.selected_line = -1;
 }
 
-void draw_orientation(const Camera& camera, const Viewport& view) {
+void draw_orientation(const Camera& camera, const Viewport& view, double facing) {
   constexpr float kLength = 30, kMargin = 80;  // px
   ImDrawList* dl = ImGui::GetBackgroundDrawList();
   const ImVec2 c(float(view.x + view.width) - kMargin, float(view.y + view.height) - kMargin);
   const Eigen::Matrix4d v = camera.view();
-  // World axes seen from the camera; the right arm's frame: x lateral, y up, z posterior.
+  // The model's anatomical directions seen from the camera: sinew's frame (x lateral, y up, z
+  // posterior) turned by the model's facing yaw.
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(facing, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const struct { Eigen::Vector3d axis; const char* label; ImU32 colour; } axes[] = {
-      {Eigen::Vector3d::UnitX(), "lateral", IM_COL32(235, 70, 70, 255)},
+      {turn * Eigen::Vector3d::UnitX(), "lateral", IM_COL32(235, 70, 70, 255)},
       {Eigen::Vector3d::UnitY(), "up", IM_COL32(70, 205, 90, 255)},
-      {-Eigen::Vector3d::UnitZ(), "anterior", IM_COL32(80, 130, 255, 255)}};
+      {turn * -Eigen::Vector3d::UnitZ(), "anterior", IM_COL32(80, 130, 255, 255)}};
   for (const auto& a : axes) {
     const Eigen::Vector3d s = v.block<3, 3>(0, 0) * a.axis;
     const ImVec2 tip(c.x + float(s.x()) * kLength, c.y - float(s.y()) * kLength);

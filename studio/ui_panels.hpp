@@ -45,6 +45,6 @@ void draw_selection(const Document& doc, PanelState& state, const Viewport& view
 // The hovered line's name and value, beside the mouse.
 void draw_hover(const Document& doc, const Scene& scene, const PanelState& state);
 // Which way is up, lateral and anterior, in the bottom-right corner of the 3D view.
-void draw_orientation(const Camera& camera, const Viewport& view);
+void draw_orientation(const Camera& camera, const Viewport& view, double facing = 0.0);  // facing_yaw
 
 }  // namespace sinew::studio

@@ -74,6 +74,33 @@ void expect_framed(const Camera& cam, const std::vector<Eigen::Vector3d>& points
   EXPECT_LT(std::abs(box.center().y() - middle.y()), 0.05 * vp.height) << what;
 }
 
+// The front view looks at each model's front, and the side view at its right arm's lateral
+// side, whatever the model's axes. The front is written out here per file from its published
+// frame conventions: sinew's, DAS3's and DAS4's thorax x lateral, z posterior (DSEM); OpenSim's
+// ground x anterior, z right (arm26); MoBL-ARMS's thorax frame, turned in its ground, x
+// anterior, z right.
+TEST(Framing, TheFrontViewFacesEachModelsFront) {
+  for (const std::string& file : model_files()) {
+    const Loaded l = load(file);
+    const std::string name = file.empty() ? "default model" : file;
+    Eigen::Vector3d anterior = -Eigen::Vector3d::UnitZ(), lateral = Eigen::Vector3d::UnitX();
+    if (name.find("arm26") != std::string::npos) anterior = Eigen::Vector3d::UnitX(), lateral = Eigen::Vector3d::UnitZ();
+    if (name.find("MOBL") != std::string::npos) {
+      const int thorax = l.doc.model.body_index("thorax");
+      ASSERT_GE(thorax, 0);
+      const Eigen::Matrix3d r = l.doc.data.world_T_body[thorax].rotation;
+      anterior = r.col(0), lateral = r.col(2);
+    }
+    const double facing = facing_yaw(l.doc);
+    Camera front, side;
+    front.set_preset(PresetView::front, facing);
+    side.set_preset(PresetView::side, facing);
+    const auto looking_from = [](const Camera& c) { return Eigen::Vector3d((c.eye() - c.target).normalized()); };
+    EXPECT_GT(looking_from(front).dot(anterior), 0.99) << name;
+    EXPECT_GT(looking_from(side).dot(lateral), 0.99) << name;
+  }
+}
+
 TEST(Framing, EveryModelFillsTheViewAtStartAndInEachPresetView) {
   for (const std::string& file : model_files()) {
     const Loaded l = load(file);
@@ -83,11 +110,12 @@ TEST(Framing, EveryModelFillsTheViewAtStartAndInEachPresetView) {
     EXPECT_GT(points.size(), l.scene.tubes.vertex_count()) << name;
     for (const Viewport& vp : {scene_viewport(1280, 720, true), scene_viewport(1280, 720, false), scene_viewport(1600, 900, true, true)}) {
       const std::string at = name + " in " + std::to_string(vp.width) + "x" + std::to_string(vp.height);
-      expect_framed(home_camera(points, vp), points, vp, at + ", start");
+      const double facing = facing_yaw(l.doc);
+      expect_framed(home_camera(points, vp, facing), points, vp, at + ", start");
       const char* names[] = {"front", "side", "top", "back"};
       for (int v = 0; v < 4; ++v) {
-        Camera c = home_camera(points, vp);
-        c.set_preset(PresetView(v));
+        Camera c = home_camera(points, vp, facing);
+        c.set_preset(PresetView(v), facing);
         expect_framed(framed(c, points, vp), points, vp, at + ", " + names[v]);
       }
     }
