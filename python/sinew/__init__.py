@@ -176,16 +176,22 @@ class Model:
     Dask workers.
     """
 
-    def __init__(self, handle: "_sinew.Model", path: Optional[str]):
+    def __init__(self, handle: "_sinew.Model", path: Optional[str], rhythm: bool = False):
         self._handle = handle
         self._path = path
+        self._rhythm = rhythm
         self._user = [c["name"] for c in handle.coordinates if c["driver"] == "user"]
         user = [c for c in handle.coordinates if c["driver"] == "user"]
         self._defaults = np.array([c["default"] for c in user], dtype=np.float64)
         self._scale = np.array([np.degrees(1.0) if c["unit"] == "deg" else 1.0 for c in user])  # display per SI
 
     def __reduce__(self):
-        return (_load_for_pickle, (self._path,))
+        return (_load_for_pickle, (self._path, self._rhythm))
+
+    @property
+    def rhythm(self) -> bool:
+        """Whether the scapulohumeral rhythm drives the clavicle and scapula (``rhythm=True``)."""
+        return self._rhythm
 
     def __repr__(self) -> str:
         return (f"<sinew.Model {self.name!r}: {len(self._handle.coordinates)} coordinates, "
@@ -340,23 +346,28 @@ class Model:
         return Solution(**d)
 
 
-def _load_for_pickle(path: Optional[str]) -> Model:
-    return default_model() if path is None else load_model(path)
+def _load_for_pickle(path: Optional[str], rhythm: bool = False) -> Model:
+    return default_model(rhythm=rhythm) if path is None else load_model(path, rhythm=rhythm)
 
 
-def load_model(path: Union[str, "os.PathLike[str]"]) -> Model:
+def load_model(path: Union[str, "os.PathLike[str]"], *, rhythm: bool = False) -> Model:
     """Load a model file: sinew's YAML, or an OpenSim model when it ends in .osim (as ``--model``).
+
+    ``rhythm=True`` drives the clavicle and scapula by de Groot & Brand's scapulohumeral rhythm
+    (SC and AC solved, as ``--rhythm``): the SC coordinates are then not set by a posture.
 
     Raises:
         ModelError: the file cannot be read or does not validate (file, line and field named).
+        InputError: ``rhythm=True`` on a model the rhythm cannot drive (the reason named).
     """
     path = os.fspath(path)
-    return Model(_sinew.load_model(path), os.path.abspath(path))
+    return Model(_sinew.load_model(path, rhythm), os.path.abspath(path), rhythm)
 
 
-def default_model() -> Model:
-    """The default model (models/default_arm.yaml, built into the engine)."""
-    return Model(_sinew.default_model(), None)
+def default_model(*, rhythm: bool = False) -> Model:
+    """The default model (models/default_arm.yaml, built into the engine); ``rhythm`` as in
+    :func:`load_model`."""
+    return Model(_sinew.default_model(rhythm), None, rhythm)
 
 
 def run(model: Model, motion: TableLike, *, torques: Optional[TableLike] = None,

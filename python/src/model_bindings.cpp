@@ -16,6 +16,8 @@
 #include "sinew/kinematics/humerothoracic.hpp"
 #include "sinew/loads/girdle_equilibrium.hpp"
 #include "sinew/math/angles.hpp"
+#include "sinew/kinematics/rhythm.hpp"
+#include "sinew/kinematics/scapulothoracic.hpp"
 #include "sinew/model/load_model.hpp"
 #include "sinew/model/near_names.hpp"
 #include "sinew/optimisation/model_problem.hpp"
@@ -32,12 +34,24 @@ constexpr int kPathPointsPerObstacle = 5;
 
 ModelHandle handle(Model model) { return ModelHandle{std::make_shared<const Model>(std::move(model))}; }
 
-ModelHandle load(const std::string& path) {
+// `rhythm`: de Groot & Brand's rhythm driving the clavicle and scapula (SC and AC solved), as
+// the command line's --rhythm.
+Model with_rhythm(Model model, bool rhythm) {
+  if (!rhythm) return model;
+  const std::string problem = clavicle_rhythm_problem(model);
+  if (!problem.empty()) throw InputError(model.source_file, 0, "rhythm", "the model " + model.source_file + ": " + problem);
+  set_scapular_rhythm(model, default_regression_rhythm(model));
+  return model;
+}
+
+ModelHandle load(const std::string& path, bool rhythm) {
+  Model model;
   try {
-    return handle(load_model(path));
+    model = load_model(path);
   } catch (const InputError& e) {
     throw ModelFileError(e);
   }
+  return handle(with_rhythm(std::move(model), rhythm));
 }
 
 const Array posture_array(const std::string& call, const Model& model, const py::object& q) {
@@ -449,8 +463,11 @@ void bind_model(py::module_& m) {
            py::arg("cost") = "sum_squares", py::arg("exponent") = py::none(), py::arg("axes") = py::none(),
            py::arg("seven_axes") = false, py::arg("balance_sc_y") = false, py::arg("conoid") = true,
            py::arg("check") = false);
-  m.def("load_model", &load, "Loads a YAML or .osim model file (sinew.load_model).", py::arg("path"));
-  m.def("default_model", [] { return handle(load_default_model()); }, "The built-in default model.");
+  m.def("load_model", &load, "Loads a YAML or .osim model file (sinew.load_model).", py::arg("path"),
+        py::arg("rhythm") = false);
+  m.def(
+      "default_model", [](bool rhythm) { return handle(with_rhythm(load_default_model(), rhythm)); },
+      "The built-in default model.", py::arg("rhythm") = false);
 }
 
 }  // namespace sinew::python

@@ -226,3 +226,27 @@ def test_models_pickle_as_their_file(model, examples):
     seed = sinew.load_model(examples.parent / "models" / "default_arm.yaml")
     assert pickle.loads(pickle.dumps(seed)).source_file == seed.source_file
     assert len(seed.lines) > 0
+
+
+def test_rhythm_models_pickle_with_their_rhythm_and_refuse_sc(examples):
+    import pickle
+    model = sinew.default_model(rhythm=True)
+    again = pickle.loads(pickle.dumps(model))
+    assert again.rhythm and again.user_coordinates == model.user_coordinates
+    assert not sinew.default_model().rhythm
+    ev = again.evaluate({"GH.z": 30.0})
+    sc = [i for i, c in enumerate(again.coordinates) if c.name.startswith("SC.")]
+    # The rhythm moves the clavicle off its default as the arm rises.
+    assert any(abs(ev.q[i] - again.coordinates[i].default) > 1.0 for i in sc)
+    with pytest.raises(sinew.InputError):
+        model.evaluate({"SC.z": 10.0, "GH.z": 30.0})
+    seed = sinew.load_model(examples.parent / "models" / "default_arm.yaml", rhythm=True)
+    assert pickle.loads(pickle.dumps(seed)).rhythm
+
+
+def test_rhythm_on_a_model_without_a_girdle_is_refused(examples):
+    arm26 = examples.parent.parent / "shared" / "reference" / "arm26" / "arm26.osim"
+    if not arm26.exists():
+        pytest.skip(f"the shared reference models are absent ({arm26})")
+    with pytest.raises(sinew.InputError, match="scapulothoracic"):
+        sinew.load_model(arm26, rhythm=True)

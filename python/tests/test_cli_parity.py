@@ -149,3 +149,23 @@ def test_run_from_memory_equals_run_from_file(model, examples):
         assert np.array_equal(from_file[c], from_frame[c].to_numpy()), c
         assert np.array_equal(from_file[c], from_dict[c]), c
     assert from_file.summary["infeasible"] == 0 and from_file.summary["frames"] == len(frame)
+
+
+def test_rhythm_pose_matches_cli(cli):
+    """With the rhythm driving the clavicle (``rhythm=True``, ``--rhythm``): the solved SC and AC
+    angles, the bodies, the lines and the activations are the command line's."""
+    model = sinew.default_model(rhythm=True)
+    assert model.rhythm and not any(n.startswith("SC.") for n in model.user_coordinates)
+    j = pose_json(cli, "--rhythm", "--set", "GH.z=30", "--set", "GH.x=20", "--hand-load", "0,-20,0")
+    s = model.solve({"GH.z": 30.0, "GH.x": 20.0}, hand_load=(0, -20, 0))
+    ev = s.evaluation
+    names = [c.name for c in model.coordinates]
+    for i, c in enumerate(j["coordinates"]):
+        assert c["name"] == names[i] and same_printed(ev.q[i], c["value"]) and c["limit"] == ev.limit[i]
+    for b, body in enumerate(j["bodies"]):
+        assert all(same_printed(v, p) for v, p in zip(ev.body_origins[b], body["origin"]))
+    for l, line in enumerate(j["lines"]):
+        assert same_printed(ev.lengths[l], line["length"])
+        for i, name in enumerate(names):
+            assert same_printed(ev.moment_arms[i, l], line["moment_arms"][name])
+    assert j["optimisation"]["status"] == s.status
