@@ -257,6 +257,28 @@ void check_wrapped(const Case& c, const Vec3& o, const Vec3& i, const WrapResult
   }
 }
 
+// Gradient = −(unit-tension force) by central differences of the length in both end points,
+// each perturbed call warm-started from w as along a motion; every perturbed call must wrap
+// with an entry near w's (the same path).
+void expect_gradient_is_unit_tension(const Case& c, const Vec3& o, const Vec3& i, const WrapResult& w,
+                                     const std::string& what) {
+  Vec3 g_o, g_i;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 d = Vec3::Unit(k) * kStep;
+    const WrapResult a = c.eval(o + d, i, &w), b = c.eval(o - d, i, &w), a2 = c.eval(o, i + d, &w),
+                     b2 = c.eval(o, i - d, &w);
+    for (const WrapResult* r : {&a, &b, &a2, &b2}) {
+      ASSERT_EQ(r->status, WrapStatus::wrapped) << what;
+      ASSERT_LT((r->entry - w.entry).norm(), 1e-3) << what;
+    }
+    g_o[k] = (a.length - b.length) / (2 * kStep);
+    g_i[k] = (a2.length - b2.length) / (2 * kStep);
+  }
+  EXPECT_LT((g_o + unit_or_zero(w.entry - o)).norm(), kGradientTolerance) << what;
+  EXPECT_LT((g_i + unit_or_zero(w.exit - i)).norm(), kGradientTolerance) << what;
+}
+
+
 void run_properties(bool torus, int cases) {
   Rng rng;
   Counts counts;
@@ -377,21 +399,8 @@ TEST(WrapTorusProperties, FatTorusThroughTheHoleTakesTwoContacts) {
     // locally shortest under perturbations.
     check_wrapped(c, o, i, w, rng, counts, n);
     if (::testing::Test::HasFatalFailure()) return;
-    // Gradient = −(unit-tension force), warm-started as along a motion.
-    Vec3 g_o, g_i;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 e = Vec3::Unit(k) * kStep;
-      const WrapResult a = c.eval(o + e, i, &w), b = c.eval(o - e, i, &w), a2 = c.eval(o, i + e, &w),
-                       b2 = c.eval(o, i - e, &w);
-      for (const WrapResult* r : {&a, &b, &a2, &b2}) {
-        ASSERT_EQ(r->status, WrapStatus::wrapped) << n;
-        ASSERT_LT((r->entry - w.entry).norm(), 1e-3) << n;
-      }
-      g_o[k] = (a.length - b.length) / (2 * kStep);
-      g_i[k] = (a2.length - b2.length) / (2 * kStep);
-    }
-    EXPECT_LT((g_o + unit_or_zero(w.entry - o)).norm(), kGradientTolerance) << n;
-    EXPECT_LT((g_i + unit_or_zero(w.exit - i)).norm(), kGradientTolerance) << n;
+    expect_gradient_is_unit_tension(c, o, i, w, std::to_string(n));
+    if (::testing::Test::HasFatalFailure()) return;
     ++n;
   }
   EXPECT_EQ(counts.minimality_checked, 2);
@@ -441,21 +450,8 @@ TEST(WrapTorusProperties, FingerExtensorsTurningThroughTheHole) {
     // locally shortest under perturbations.
     check_wrapped(c, o, i, w, rng, counts, n);
     if (::testing::Test::HasFatalFailure()) return;
-    // Gradient = −(unit-tension force), warm-started as along a motion.
-    Vec3 g_o, g_i;
-    for (int k = 0; k < 3; ++k) {
-      const Vec3 d = Vec3::Unit(k) * kStep;
-      const WrapResult a = c.eval(o + d, i, &w), b = c.eval(o - d, i, &w), a2 = c.eval(o, i + d, &w),
-                       b2 = c.eval(o, i - d, &w);
-      for (const WrapResult* r : {&a, &b, &a2, &b2}) {
-        ASSERT_EQ(r->status, WrapStatus::wrapped) << e.name << " " << n;
-        ASSERT_LT((r->entry - w.entry).norm(), 1e-3) << e.name << " " << n;
-      }
-      g_o[k] = (a.length - b.length) / (2 * kStep);
-      g_i[k] = (a2.length - b2.length) / (2 * kStep);
-    }
-    EXPECT_LT((g_o + unit_or_zero(w.entry - o)).norm(), kGradientTolerance) << e.name << " " << n;
-    EXPECT_LT((g_i + unit_or_zero(w.exit - i)).norm(), kGradientTolerance) << e.name << " " << n;
+    expect_gradient_is_unit_tension(c, o, i, w, std::string(e.name) + " " + std::to_string(n));
+    if (::testing::Test::HasFatalFailure()) return;
     ++n;
   }
   // Both kinds among them: one contact along the throat, and two.
